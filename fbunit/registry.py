@@ -43,7 +43,7 @@ import os
 import sys
 import warnings
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
@@ -233,6 +233,20 @@ class Quantity:
         elif self.kind not in KINDS:
             raise ValueError(f"kind must be one of {list(KINDS)}; got {self.kind!r}")
 
+    def evolve(self, **changes: Any) -> Quantity:
+        """A copy with ``changes``: :func:`dataclasses.replace` without re-running
+        ``__post_init__`` (this record was completed and checked when it was made; a new
+        ``kind`` is checked).  About ten times cheaper, which counts in a design's ~70
+        records."""
+        new = object.__new__(Quantity)
+        for f in _QUANTITY_FIELDS:
+            object.__setattr__(new, f, changes.pop(f) if f in changes else getattr(self, f))
+        if changes:
+            raise TypeError(f"Quantity has no field {', '.join(sorted(changes))}")
+        if new.kind not in KINDS:
+            raise ValueError(f"kind must be one of {list(KINDS)}; got {new.kind!r}")
+        return new
+
     def __float__(self) -> float:
         return float(self.value)
 
@@ -257,6 +271,10 @@ class Quantity:
         if not self.range_known:
             flag += ", range unknown"
         return f"<{label} = {val} {self.unit} ({self.method or self.kind}{flag})>"
+
+
+#: The fields of :class:`Quantity`, in order (for :meth:`Quantity.evolve`).
+_QUANTITY_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(Quantity))
 
 
 #: The old name of :class:`Quantity` when it came from the registry.

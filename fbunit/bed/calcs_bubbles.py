@@ -46,7 +46,7 @@ from ..correlations.classification import SLUG_FRACTION
 from ..errors import ConvergenceError, InputError, NotApplicable
 from ..registry import Quantity
 from .calcs_core import GAS, u_t_method
-from .design import Design, calc, derived, partly
+from .design import Design, calc, derived, kept, partly
 from .design import float_or_array as _f
 
 #: Default initial-bubble method by distributor kind (K&L 1991 eqs. 5.19, 5.15).
@@ -131,11 +131,13 @@ def regime_reason_at(regimes: Any) -> Any:
     return out
 
 
+@kept
 def _u_t_max(d: Design) -> FloatOrArray:
     """Terminal velocity of the coarsest size class [m/s]."""
     return _f(np.max(np.asarray(d.value("u_t_classes")), axis=0))
 
 
+@kept
 def transport_velocity(d: Design) -> FloatOrArray:
     """Where the regime turns to transport [m/s]: above U_t of every size class and, for a
     gas bed, above U_se.  Infinite where U_t cannot be computed (a sphere whose terminal
@@ -151,6 +153,7 @@ def transport_velocity(d: Design) -> FloatOrArray:
     return u_t if d.unit.is_liquid else _f(np.maximum(u_t, u_se))
 
 
+@kept
 def bubbles_where(d: Design) -> Any:
     """Where the bed bubbles (bool, or bool array over the states); raises
     :class:`~fbunit.errors.NotApplicable` with the reason where it bubbles nowhere."""
@@ -170,6 +173,7 @@ def _bubble_gas(d: Design, ok: Any) -> tuple[FloatOrArray, FloatOrArray]:
     return _f(np.where(ok, u0, 2.0 * np.asarray(u_e))), u_e
 
 
+@kept
 def _bubbles_form(d: Design) -> Any:
     """Where bubbles leave the distributor: gas in excess of U_mb, below transport (a bool
     or bool array; the regime is not read, it depends on this)."""
@@ -177,11 +181,13 @@ def _bubbles_form(d: Design) -> Any:
     return _mask((u0 > np.asarray(d.value("u_mb"))) & (u0 <= np.asarray(transport_velocity(d))))
 
 
-def _form_regimes(d: Design, ok: Any) -> Any:
+@kept
+def _form_regimes(d: Design) -> Any:
     """Per point, why no bubbles form there: "fixed", "particulate", "transport", or
-    "bubbling" where they do (``ok``)."""
+    "bubbling" where they do (:func:`_bubbles_form`)."""
+    ok = _bubbles_form(d)
     u0 = np.asarray(d.value("u0"))
-    why = np.full(np.shape(u0), "bubbling", dtype=object)
+    why = np.full(np.shape(u0), "bubbling", dtype="<U11")
     for n, m in (("transport", u0 > np.asarray(transport_velocity(d))),
                  ("particulate", (u0 <= np.asarray(d.value("u_mb")))
                   & (u0 >= np.asarray(d.value("u_mf")))),
@@ -190,9 +196,8 @@ def _form_regimes(d: Design, ok: Any) -> Any:
     return why
 
 
-
-def _not_forming(d: Design, ok: Any) -> NotApplicable:
-    reg = _form_regimes(d, ok)
+def _not_forming(d: Design) -> NotApplicable:
+    reg = _form_regimes(d)
     return NotApplicable(regime_reason(d, reg), reason_at=regime_reason_at(reg))
 
 
@@ -203,7 +208,7 @@ def _not_forming(d: Design, ok: Any) -> NotApplicable:
 def _d_b0(d: Design) -> Any:
     ok = _bubbles_form(d)
     if not np.any(ok):
-        raise _not_forming(d, ok)
+        raise _not_forming(d)
     u0, u_e = _bubble_gas(d, ok)
     method = d.methods.get("d_b0", _D_B0_DEFAULT[d.unit.distributor])
     q = d.evaluate("d_b0", method, _where=ok, u0=u0, u_mf=u_e,
@@ -225,7 +230,7 @@ def _d_b0(d: Design) -> Any:
                              method=f"{q.method}, {porous} where d_b0 > pitch",
                              kind="correlation", range_known=q.range_known,
                              reference=q.reference + "; " + p.reference)
-    reg = _form_regimes(d, ok)
+    reg = _form_regimes(d)
     if np.all(ok):  # bubbles form everywhere: no reasons to compose
         return q
     return partly(q, ok, regime_reason(d, reg), regime_reason_at(reg))
@@ -243,6 +248,7 @@ _NO_STABLE = ("the stable bubble size could not be computed (U_t of 2.7 d_p in t
               "crisis): the bubbles are held at the wall only")
 
 
+@kept
 def _stable_size(d: Design) -> tuple[Any, tuple[str, ...]]:
     """d_b,max [m] and, when it cannot be computed (drag crisis), inf and the message."""
     try:
@@ -323,7 +329,7 @@ def _d_b_max(d: Design) -> Any:
     def u0() -> Any:  # only the coalesced-bubble method reads the gas flow
         ok = _bubbles_form(d)
         if not np.any(ok):
-            raise _not_forming(d, ok)
+            raise _not_forming(d)
         return _bubble_gas(d, ok)[0]
 
     return d.evaluate(

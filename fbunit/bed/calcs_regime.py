@@ -23,6 +23,7 @@ import numpy as np
 
 from ..correlations import classification as cls
 from ..correlations import expansion, groups
+from ..errors import FbunitError
 from ..registry import Quantity
 from .calcs_core import GAS, _bed_args
 from .design import Design, calc, derived
@@ -70,10 +71,11 @@ def _rj(d: Design) -> Quantity:
       "the regime, never contradicts it (rj_criterion is the chapter's indicator)")
 def _fluidisation_type(d: Design) -> Quantity:
     reg = np.asarray(d.value("regime"))
-    kind_of = np.full(reg.shape, None, dtype=object)
+    kind = np.full(reg.shape, "", dtype=f"<U{max(map(len, _TYPE_OF_REGIME.values()))}")
     for r, t in _TYPE_OF_REGIME.items():  # one comparison per regime, not a call per point
-        kind_of[reg == r] = t
-    kind = kind_of.astype(str)
+        kind[reg == r] = t
+    if not np.all(kind != ""):
+        raise FbunitError(f"fluidisation_type: a regime with no type: {set(reg[kind == ''])}")
     value = str(kind) if kind.ndim == 0 else kind
     rj = np.asarray(d.value("rj_criterion"))
     says = np.where(rj < 100.0, "particulate", "bubbling")

@@ -26,8 +26,9 @@ an edge, recorded as the recipe runs, in :attr:`Quantity.inputs`):
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -93,7 +94,7 @@ def partly(q: Quantity, applies: Any, reason: str, reason_at: Any = None) -> Qua
     at = None if reason_at is None else np.where(a, "", np.asarray(reason_at, dtype=object))
     # where the model does not apply its value is a stand-in: its range flags mean nothing
     valid = np.logical_or(q.valid, ~a)
-    return replace(q, valid=valid, applies=np.logical_and(q.applies, a), reason=reason,
+    return q.evolve(valid=valid, applies=np.logical_and(q.applies, a), reason=reason,
                    reason_at=at)
 
 
@@ -110,6 +111,10 @@ def reason_at(q: Quantity, j: int) -> str:
 
 
 def _all_true(valid: Any) -> bool:
+    if valid is True:
+        return True
+    if type(valid) is np.ndarray:
+        return bool(valid.all())  # the method: no dispatch through np.all
     return bool(np.all(valid))
 
 
@@ -134,7 +139,18 @@ def _masked(q: Quantity) -> Quantity:
         out = np.where(mask, val, NOT_APPLICABLE)
     else:
         out = np.where(mask, val.astype(float), np.nan)
-    return replace(q, value=out)
+    return q.evolve(value=out)
+
+
+def kept(func: Callable[[Design], Any]) -> Callable[[Design], Any]:
+    """Decorator: a helper of one argument, the design, whose result :meth:`Design.aux`
+    keeps for the design's life (it must depend on the design's quantities only)."""
+
+    @functools.wraps(func)
+    def wrapper(d: Design) -> Any:
+        return d.aux(func.__qualname__, lambda: func(d))
+
+    return wrapper
 
 
 @dataclass(frozen=True)
@@ -213,6 +229,8 @@ class Design:
         # quantity -> (valid everywhere, applies everywhere): read once per quantity, not
         # once per edge of the graph
         self._everywhere: dict[str, tuple[bool, bool]] = {}
+        # helper results several recipes read (see aux), with the quantities they read
+        self._aux: dict[str, tuple[Any, tuple[str, ...]]] = {}
         self.warnings: list[str] = []
 
     # --- access -----------------------------------------------------------------
@@ -305,7 +323,7 @@ class Design:
         """AND the validity and applicability of the inputs into ``q``; record the edges."""
         inputs = tuple(self._deps.get(c.name, ()))
         if q.value is None:
-            return replace(q, inputs=inputs)
+            return q.evolve(inputs=inputs)
         valid, applies, reason, why_at = q.valid, q.applies, q.reason, q.reason_at
         bad: list[str] = []
         for n in inputs:
@@ -332,7 +350,7 @@ class Design:
         if not _all_true(applies):  # validity means nothing where the model does not apply
             valid = _or(valid, np.logical_not(applies))
         messages = q.messages + tuple(f"input {n} is out of range" for n in bad)
-        return replace(q, valid=valid, applies=applies, reason=reason, reason_at=why_at,
+        return q.evolve(valid=valid, applies=applies, reason=reason, reason_at=why_at,
                        messages=messages, inputs=inputs)
 
     def out_of_range_causes(self, name: str) -> list[str]:
@@ -405,6 +423,38 @@ class Design:
             if msg not in self.warnings:
                 self.warnings.append(msg)
         return q
+
+    def aux(self, key: str, fn: Callable[[], Any]) -> Any:
+        """The result of a helper several recipes call (where bubbles form, the transport
+        velocity), computed once per design: ``fn()`` runs on the first call from inside a
+        recipe; a later call returns the kept result and records the quantities ``fn``
+        read as inputs of the calling recipe, as a new run would, so validity propagates
+        the same.  Outside a recipe (where reads see masked values) ``fn`` just runs.
+        Arrays kept are made read-only."""
+        if not self._stack:
+            return fn()
+        caller = self._deps[self._stack[-1]]
+        hit = self._aux.get(key)
+        if hit is not None:
+            caller.update(dict.fromkeys(hit[1]))
+            return hit[0]
+        frame = f"<{key}>"  # never a quantity's name
+        self._stack.append(frame)
+        self._deps[frame] = {}
+        try:
+            value = fn()
+        finally:
+            self._stack.pop()
+            read = self._deps.pop(frame)
+            caller.update(read)
+        if isinstance(value, np.ndarray):
+            value.flags.writeable = False
+        elif isinstance(value, tuple):
+            for x in value:
+                if isinstance(x, np.ndarray):
+                    x.flags.writeable = False
+        self._aux[key] = (value, tuple(read))
+        return value
 
     def lazy(self, name: str) -> Callable[[], Any]:
         """A thunk giving the value of ``name`` when (and only when) it is called."""
@@ -513,7 +563,7 @@ def _recheck(entry: Any, q: Quantity, args: dict[str, Any], where: Any) -> Quant
     ok, messages = entry.check(np.asarray(q.value)[w], sub)
     valid = np.ones(shape, dtype=bool)
     valid[w] = ok
-    return replace(q, valid=valid, messages=tuple(messages))
+    return q.evolve(valid=valid, messages=tuple(messages))
 
 
 def _not_applicable_column(qs: list[Quantity], shape: tuple[int, ...]) -> Any:
@@ -540,11 +590,11 @@ def _not_applicable_column(qs: list[Quantity], shape: tuple[int, ...]) -> Any:
 
 def _to_quantity(c: Calc, res: Any) -> Quantity:
     if isinstance(res, Quantity):
-        return replace(res, name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)
+        return res.evolve(name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)
     if isinstance(res, tuple):  # the older recipe form (value, method, reference[, valid])
         value, method, reference = res[:3]
         valid = res[3] if len(res) > 3 else True
         res = derived(value, method, reference, valid)
     else:
         res = derived(res, "definition")
-    return replace(res, name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)
+    return res.evolve(name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)

@@ -18,15 +18,14 @@ from fluids.drag import drag_sphere
 
 
 def _tanh_pos(x: np.ndarray) -> np.ndarray:
-    """``tanh(x)`` for ``x > 0``, skipping the points where it is 1.0 in double precision
-    (x >= 19.1): most of Barati's terms saturate over a bed's range of Re."""
-    m = x < 19.1
-    if m.all():
-        return np.tanh(x)
-    out = np.ones_like(x)
-    if m.any():
-        out[m] = np.tanh(x[m])
-    return out
+    """``tanh(x)`` for ``x >= 0`` as ``1 - 2/(exp(2x) + 1)``: numpy's exp is about three times
+    faster than its tanh, and the absolute error is a few units of 1e-16 (Barati's terms are
+    weighted sums of tanh added to C_D >= 0.4, so the relative error in C_D stays at a few
+    ulp).  ``x`` is capped at 20, where tanh is 1.0 in double precision."""
+    if x.min(initial=np.inf) >= 20.0:
+        return np.ones_like(x)  # the usual case for Barati's sharper terms in a bed
+    e = np.exp(2.0 * np.minimum(x, 20.0))
+    return 1.0 - 2.0 / (e + 1.0)
 
 
 def _barati_array(Re: np.ndarray) -> np.ndarray:
@@ -38,7 +37,7 @@ def _barati_array(Re: np.ndarray) -> np.ndarray:
     t0 = x * (1.0 - x * x / 3.0) if x.max(initial=0.0) < 1e-5 else np.tanh(x)
     return (5.4856e9 * t0 + 0.0709 * _tanh_pos(700.6574 * Re_inv)
             + 0.3894 * _tanh_pos(74.1539 * Re_inv) - 0.1198 * _tanh_pos(7429.0843 * Re_inv)
-            + 1.7174 * np.tanh(9.9851 / (Re + 2.3384)) + 0.4744)
+            + 1.7174 * _tanh_pos(9.9851 / (Re + 2.3384)) + 0.4744)
 
 
 #: Where :func:`fluids.drag.drag_sphere` (Method None) switches from Barati to Barati_high.
@@ -81,13 +80,29 @@ def _exp_small(x: np.ndarray) -> np.ndarray:
     return np.exp(x)
 
 
-def _eval_pieces(pieces: list[tuple[float, Any]], x: np.ndarray) -> tuple[np.ndarray, Any]:
-    """The piecewise interpolant of :func:`_re_table` and its slope at ``x``: one interval
-    search over all the pieces' cubics together (a point on a piece's end belongs to that
-    piece), Horner's rule on the interval's coefficients."""
-    brk = np.concatenate([pieces[0][1].x[:1]] + [sp.x[1:] for _, sp in pieces])
-    c = np.concatenate([sp.c for _, sp in pieces], axis=1)
-    i = np.clip(np.searchsorted(brk, x, side="left") - 1, 0, c.shape[1] - 1)
-    h = x - brk[i]
-    c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
-    return ((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2
+class ReTable:
+    """The piecewise interpolant of ``ln Re_t(ln Ar)`` built by
+    :func:`fbunit.correlations.terminal._re_table`, flattened for evaluation: the pieces'
+    break points in one sorted array and their cubics' coefficients as rows (one gather per
+    point).  A point on a piece's end belongs to that piece."""
+
+    __slots__ = ("brk", "coef", "lnA_max")
+
+    brk: np.ndarray
+    coef: tuple[np.ndarray, ...]
+
+    def __init__(self, pieces: list[tuple[float, Any]]) -> None:
+        self.brk = np.concatenate([pieces[0][1].x[:1]] + [sp.x[1:] for _, sp in pieces])
+        c = np.concatenate([sp.c for _, sp in pieces], axis=1)
+        self.coef = tuple(np.ascontiguousarray(row) for row in c)
+        self.lnA_max = pieces[-1][0]
+
+    def __call__(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``ln Re_t`` and its slope ``d ln Re_t / d ln Ar`` at ``x = ln Ar`` (Horner's rule
+        on the interval's coefficients)."""
+        i = np.searchsorted(self.brk, x, side="left")
+        i -= 1
+        np.clip(i, 0, self.coef[0].size - 1, out=i)
+        h = x - np.take(self.brk, i)
+        c0, c1, c2, c3 = (np.take(row, i) for row in self.coef)
+        return ((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2

@@ -346,6 +346,11 @@ def slugging_possible(
     return bool(ok) if np.ndim(ok) == 0 else ok
 
 
+#: The regimes of :func:`regime`, by its integer code.
+_REGIME_NAMES = np.array(["transport", "fixed", "particulate", "bubbling", "slugging",
+                          "turbulent", "fast"])
+
+
 def regime(
     u0: FloatOrArray, u_mf: FloatOrArray, *, u_mb: FloatOrArray | None = None,
     u_ms: FloatOrArray | None = None, u_c: FloatOrArray | None = None,
@@ -406,9 +411,8 @@ def regime(
     u_t = inf if u_t is None else v.positive("u_t", u_t, "m/s")
     u = np.asarray(u0)
     u_mb = np.maximum(u_mb, u_mf)
-    res = np.select(
+    code = np.select(  # integer codes, then one gather: np.select on strings is slow
         [u > u_t, u < u_mf, u <= u_mb, (u < u_ms) & (u < u_c), u < u_c, u < u_se],
-        ["transport", "fixed", "particulate", "bubbling", "slugging", "turbulent"],
-        default="fast",
+        [0, 1, 2, 3, 4, 5], default=6,
     )
-    return _str_out(res, scalar)
+    return _str_out(_REGIME_NAMES[code], scalar)

@@ -63,6 +63,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import lru_cache
 from typing import Any, Literal, overload
 
 import numpy as np
@@ -74,7 +75,7 @@ from .._types import FloatOrArray
 from ..constants import G
 from ..errors import ConvergenceError, InputError
 from ..registry import REGISTRY, Quantity, correlation
-from ._drag_array import _drag_sphere_array, _eval_pieces, _exp_small, _log1p_small
+from ._drag_array import ReTable, _drag_sphere_array, _exp_small, _log1p_small
 from ._solve import root_increasing
 from .groups import archimedes
 
@@ -154,36 +155,71 @@ def _re_table(
     return pieces
 
 
+@lru_cache(maxsize=64)
+def _decade_table(
+    Method: str | None, kinks: tuple[float, ...], per_decade: int, lo: int, hi: int,
+) -> ReTable:
+    """The table of :func:`_re_table` over whole decades of Re, ``10**lo`` to ``10**hi``:
+    a pure function of its arguments, kept (up to 64 tables) so that the designs of a
+    sweep or of several size classes build it once.  The nodes are those of the exact span
+    (log-spaced at ``per_decade`` from the segment ends), so the accuracy is the same."""
+    return ReTable(_re_table(10.0**lo, 10.0**hi, Method, kinks, per_decade))
+
+
+def _table_for(
+    Re_lo: float, Re_hi: float, Method: str | None, kinks: tuple[float, ...], per_decade: int,
+) -> ReTable:
+    """A table covering ``[Re_lo, Re_hi]``: the kept one of the whole decades around it, or
+    -- where those decades reach into a part of the drag curve on which Ar(Re) is not
+    monotone (the drag crisis) -- one over the exact span (which raises if the span itself
+    holds the crisis)."""
+    lo = math.floor(math.log10(Re_lo * (1 - 1e-9)))
+    hi = math.ceil(math.log10(Re_hi * (1 + 1e-9)))
+    try:
+        return _decade_table(Method, kinks, per_decade, lo, hi)
+    except ValueError:
+        return ReTable(_re_table(Re_lo * (1 - 1e-9), Re_hi * (1 + 1e-9), Method, kinks,
+                                 per_decade))
+
+
 def _sphere_array(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade):
     given = [np.asarray(x, dtype=float) for x in (d_p, rho_p, rho_g, mu_g)]
     b = np.broadcast_arrays(*given)
     d, rp, rg, mu = b
     Ar = archimedes(*given)  # the powers on the inputs as given (a few sizes), then broadcast
-    Re = Ar / 18.0  # Stokes, exactly what fluids returns below Ar = 0.18
+    Ar = np.broadcast_to(Ar, d.shape)
     hi = Ar >= _AR_STOKES
-    if np.any(hi):
-        lnA = np.log(Ar[hi])
-        j_lo, j_hi = np.argmin(np.where(hi, Ar, np.inf)), np.argmax(Ar)
-        i_lo, i_hi = np.unravel_index(j_lo, Ar.shape), np.unravel_index(j_hi, Ar.shape)
-        Re_lo = _v_scalar(*(float(x[i_lo]) for x in b), Method) * rg[i_lo] * d[i_lo] / mu[i_lo]
-        Re_hi = _v_scalar(*(float(x[i_hi]) for x in b), Method) * rg[i_hi] * d[i_hi] / mu[i_hi]
-        if Re_hi / Re_lo < 1.0 + 1e-9:
-            Re[hi] = Re_lo
-        else:
-            try:
-                pieces = _re_table(Re_lo * (1 - 1e-9), Re_hi * (1 + 1e-9), Method, kinks,
-                                   per_decade)
-            except ValueError as exc:  # Ar(Re) not monotone: the drag crisis
-                raise ConvergenceError(
-                    _crisis_message(float(d[i_hi]), float(rp[i_hi]), float(rg[i_hi]),
-                                    float(mu[i_hi]), exc)
-                ) from exc
-            out, slope = _eval_pieces(pieces, lnA)
-            # one Newton step on the exact force balance: the table's ~2e-7 becomes ~1e-13,
-            # so an array gives the numbers of the scalar path (fluids' secant, xtol 1e-12)
-            Re_at = np.exp(out)
-            miss = 0.75 * _drag_sphere_array(Re_at, Method) * Re_at * Re_at / Ar[hi] - 1.0
-            Re[hi] = Re_at * _exp_small(-_log1p_small(miss) * slope)
+    every = bool(hi.all())
+    if not every and not hi.any():
+        return Ar / 18.0 * mu / (rg * d)  # Stokes, exactly what fluids returns below Ar = 0.18
+    Ar_hi = Ar.reshape(-1) if every else Ar[hi]
+    j_lo, j_hi = int(np.argmin(Ar_hi)), int(np.argmax(Ar_hi))
+    if not every:
+        j_lo, j_hi = (int(np.flatnonzero(hi.reshape(-1))[j]) for j in (j_lo, j_hi))
+    i_lo, i_hi = np.unravel_index(j_lo, Ar.shape), np.unravel_index(j_hi, Ar.shape)
+    Re_lo = _v_scalar(*(float(x[i_lo]) for x in b), Method) * rg[i_lo] * d[i_lo] / mu[i_lo]
+    Re_hi = _v_scalar(*(float(x[i_hi]) for x in b), Method) * rg[i_hi] * d[i_hi] / mu[i_hi]
+    if Re_hi / Re_lo < 1.0 + 1e-9:
+        Re_t = np.full(Ar_hi.shape, Re_lo)
+    else:
+        try:
+            table = _table_for(Re_lo, Re_hi, Method, kinks, per_decade)
+        except ValueError as exc:  # Ar(Re) not monotone: the drag crisis
+            raise ConvergenceError(
+                _crisis_message(float(d[i_hi]), float(rp[i_hi]), float(rg[i_hi]),
+                                float(mu[i_hi]), exc)
+            ) from exc
+        out, slope = table(np.log(Ar_hi))
+        # one Newton step on the exact force balance: the table's ~2e-7 becomes ~1e-13,
+        # so an array gives the numbers of the scalar path (fluids' secant, xtol 1e-12)
+        Re_at = np.exp(out)
+        miss = 0.75 * _drag_sphere_array(Re_at, Method) * Re_at * Re_at / Ar_hi - 1.0
+        Re_t = Re_at * _exp_small(-_log1p_small(miss) * slope)
+    if every:
+        Re = Re_t.reshape(Ar.shape)
+    else:
+        Re = Ar / 18.0  # Stokes, exactly what fluids returns below Ar = 0.18
+        Re[hi] = Re_t
     return Re * mu / (rg * d)
 
 
