@@ -106,3 +106,68 @@ class ReTable:
         h = x - np.take(self.brk, i)
         c0, c1, c2, c3 = (np.take(row, i) for row in self.coef)
         return ((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2
+
+
+#: Barati's tanh terms ``a tanh(b / Re)`` (fluids.drag.Barati), and the last one
+#: ``1.7174 tanh(9.9851 / (Re + 2.3384))``.
+_BARATI_TERMS = ((5.4856e9, 4.3774e-9), (0.0709, 700.6574), (0.3894, 74.1539),
+                 (-0.1198, 7429.0843))
+
+
+def _barati_dlncd_dlnre(Re: np.ndarray) -> np.ndarray:
+    """``d ln C_D / d ln Re`` of Barati's curve, analytically (d tanh(u) = 1 - tanh(u)^2)."""
+    cd = _barati_array(Re)
+    dcd = np.zeros_like(Re)
+    for a, b in _BARATI_TERMS:
+        t = np.tanh(b / Re)
+        dcd -= a * (1.0 - t * t) * b / (Re * Re)
+    s = Re + 2.3384
+    t = np.tanh(9.9851 / s)
+    dcd -= 1.7174 * (1.0 - t * t) * 9.9851 / (s * s)
+    return Re * dcd / cd
+
+
+class UniformTable:
+    """``ln Re_t(ln Ar)`` on Barati's part of a drag curve, as cubic Hermite pieces on nodes
+    evenly spaced in ``ln Ar`` (step ``h``): a point's piece is found by arithmetic, not by
+    a search, and the nodes are close enough that no Newton step is needed.
+
+    The nodes' ``ln Re`` are solved from ``ln(3/4 C_D Re^2) = ln Ar`` by Newton's method
+    with the analytic slope ``2 + d ln C_D / d ln Re`` (to the last bit), their slopes
+    ``d ln Re / d ln Ar`` are its inverse; so the only error is the cubic's,
+    ``h^4/384 max|y''''|``: with ``h = 1/512`` (about 11,000 nodes from Re = 0.1 to 2e5) it
+    is below 1e-13 relative in Re_t, under the secant tolerance of
+    :func:`fluids.drag.v_terminal` (``tests/test_terminal.py`` compares them).
+    """
+
+    __slots__ = ("x0", "x1", "h", "coef")
+
+    def __init__(self, Re_a: float, Re_b: float, start: Any, h: float = 1.0 / 512.0) -> None:
+        def lnar(lnre: np.ndarray) -> np.ndarray:
+            Re = np.exp(lnre)
+            return np.log(0.75 * _barati_array(Re) * Re * Re)
+
+        x0 = float(lnar(np.array([np.log(Re_a)]))[0])
+        x1 = float(lnar(np.array([np.log(Re_b)]))[0])
+        n = int(np.ceil((x1 - x0) / h)) + 1
+        x = x0 + h * np.arange(n)
+        y = start(np.clip(x, x0, x1))  # ln Re within ~1e-7 (the array path's Hermite table)
+        for _ in range(3):  # Newton: quadratic, 1e-7 -> 1e-14 -> the last bit
+            Re = np.exp(y)
+            y = y - (lnar(y) - x) / (2.0 + _barati_dlncd_dlnre(Re))
+        s = 1.0 / (2.0 + _barati_dlncd_dlnre(np.exp(y)))  # d ln Re / d ln Ar at the nodes
+        dy = np.diff(y) / h
+        c1 = s[:-1]
+        c2 = (3.0 * dy - 2.0 * s[:-1] - s[1:]) / h
+        c3 = (s[:-1] + s[1:] - 2.0 * dy) / (h * h)
+        self.x0, self.x1, self.h = x0, x1, h  # nodes run past x1; points beyond it do not
+        self.coef = (y[:-1].copy(), c1, c2, c3)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        """``ln Re_t`` at ``x = ln Ar`` (``x0 <= x <= x1``)."""
+        u = (x - self.x0) * (1.0 / self.h)
+        i = u.astype(np.intp)
+        np.clip(i, 0, self.coef[0].size - 1, out=i)
+        t = (u - i) * self.h
+        c0, c1, c2, c3 = (np.take(row, i) for row in self.coef)
+        return ((c3 * t + c2) * t + c1) * t + c0

@@ -75,7 +75,13 @@ from .._types import FloatOrArray
 from ..constants import G
 from ..errors import ConvergenceError, InputError
 from ..registry import REGISTRY, Quantity, correlation
-from ._drag_array import ReTable, _drag_sphere_array, _exp_small, _log1p_small
+from ._drag_array import (
+    ReTable,
+    UniformTable,
+    _drag_sphere_array,
+    _exp_small,
+    _log1p_small,
+)
 from ._solve import root_increasing
 from .groups import archimedes
 
@@ -182,13 +188,52 @@ def _table_for(
                                  per_decade))
 
 
+#: Where each fluids drag Method is Barati's curve alone, in Re (the default switches to
+#: Barati_high above 212963; below Re = 0.1 it blends into Stokes' law).
+_BARATI_SPAN: dict[str | None, tuple[float, float]] = {
+    None: (0.1, 212963.26847812787),
+    "Barati": (0.01, 2e5),
+}
+
+
+@lru_cache(maxsize=4)
+def _uniform_table(Method: str | None) -> UniformTable:
+    """The :class:`UniformTable` of a Method whose curve is Barati's over
+    :data:`_BARATI_SPAN` (built once: about 11,000 nodes, a few milliseconds)."""
+    kinks, per_decade = next((k, p) for M, k, _, p in SPHERE_DRAG.values() if M == Method)
+    Re_a, Re_b = _BARATI_SPAN[Method]
+    coarse = _table_for(Re_a, Re_b, Method, kinks, per_decade)
+    return UniformTable(Re_a, Re_b, lambda x: coarse(x)[0])
+
+
 def _sphere_array(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade):
+    """Re_t on arrays: on Barati's part of the curve from the uniform table; elsewhere from
+    the Hermite table of the array's span and one Newton step (:func:`_sphere_newton`)."""
+    if Method not in _BARATI_SPAN:
+        return _sphere_newton(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade)
+    ut = _uniform_table(Method)
+    given = [np.asarray(x, dtype=float) for x in (d_p, rho_p, rho_g, mu_g)]
+    d, rp, rg, mu = np.broadcast_arrays(*given)
+    lnA = np.log(np.broadcast_to(archimedes(*given), d.shape))
+    inside = (lnA >= max(ut.x0, math.log(_AR_STOKES))) & (lnA <= ut.x1)
+    if inside.all():
+        return np.exp(ut(lnA)) * mu / (rg * d)
+    u = _sphere_newton(d, rp, rg, mu, Method, kinks, per_decade, skip=inside)
+    u[inside] = np.exp(ut(lnA[inside])) * mu[inside] / (rg[inside] * d[inside])
+    return u
+
+
+def _sphere_newton(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade, skip=None):
+    """Re_t on arrays from a Hermite table over the array's span and one Newton step;
+    ``skip`` (bool array) marks points another path computes (left as Stokes' value)."""
     given = [np.asarray(x, dtype=float) for x in (d_p, rho_p, rho_g, mu_g)]
     b = np.broadcast_arrays(*given)
     d, rp, rg, mu = b
     Ar = archimedes(*given)  # the powers on the inputs as given (a few sizes), then broadcast
     Ar = np.broadcast_to(Ar, d.shape)
     hi = Ar >= _AR_STOKES
+    if skip is not None:
+        hi = hi & ~skip
     every = bool(hi.all())
     if not every and not hi.any():
         return Ar / 18.0 * mu / (rg * d)  # Stokes, exactly what fluids returns below Ar = 0.18
@@ -320,7 +365,7 @@ def u_t_haider_levenspiel(
     0.885
     """
     drho_g = (rho_p - rho_g) * g
-    d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
+    d_star = d_p * np.cbrt(rho_g * drho_g / mu_g**2)
     u_star = 1.0 / (18.0 / d_star**2 + (2.3348 - 1.7439 * phi_s) / np.sqrt(d_star))
     return v.out(u_star * (mu_g * drho_g / rho_g**2) ** (1.0 / 3.0))
 
@@ -681,7 +726,7 @@ def _hl_shape_ratio(d_p: Any, rho_p: Any, rho_g: Any, mu_g: Any, phi_s: Any, g: 
     """Haider & Levenspiel's ``u_t(phi_s) / u_t(1)`` at the same ``d*``: the ratio of the
     ``u*`` of :func:`u_t_haider_levenspiel` (its velocity scale cancels)."""
     drho_g = (rho_p - rho_g) * g
-    d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
+    d_star = d_p * np.cbrt(rho_g * drho_g / mu_g**2)
     stokes, root = 18.0 / d_star**2, np.sqrt(d_star)
     return (stokes + (2.3348 - 1.7439 * 1.0) / root) / (stokes + (2.3348 - 1.7439 * phi_s) / root)
 
