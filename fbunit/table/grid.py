@@ -248,7 +248,7 @@ def _collect(
     calcs = _scalar_names()
     shape = design.unit.shape
     values: dict[str, np.ndarray] = {
-        "phase": np.broadcast_to(np.asarray(design.fluid.phase, dtype=object), shape).reshape(-1)
+        "phase": np.broadcast_to(np.asarray(design.fluid.phase, dtype=str), shape).reshape(-1)
     }
     meta: dict[str, tuple] = {}
     valid = np.ones(n, dtype=bool)
@@ -411,7 +411,7 @@ def _run_task(task: _Task, fluids: FluidCache) -> _Result:
         warnings.simplefilter("ignore")
         try:
             fluid = fluids.fluid(task.source, task.T, task.P)
-            if any(e is not None for e in _phase_error(task, fluid)):
+            if np.not_equal(_phase_error(task, fluid), None).any():
                 return _pointwise(task)
             design = _make_unit(task.case, task.overrides, fluid).size()
             values, meta, valid, oor = _collect(design, n)
