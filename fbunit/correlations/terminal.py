@@ -365,7 +365,7 @@ def u_t_haider_levenspiel(
     0.885
     """
     drho_g = (rho_p - rho_g) * g
-    d_star = d_p * np.cbrt(rho_g * drho_g / mu_g**2)
+    d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
     u_star = 1.0 / (18.0 / d_star**2 + (2.3348 - 1.7439 * phi_s) / np.sqrt(d_star))
     return v.out(u_star * (mu_g * drho_g / rho_g**2) ** (1.0 / 3.0))
 
@@ -726,7 +726,7 @@ def _hl_shape_ratio(d_p: Any, rho_p: Any, rho_g: Any, mu_g: Any, phi_s: Any, g: 
     """Haider & Levenspiel's ``u_t(phi_s) / u_t(1)`` at the same ``d*``: the ratio of the
     ``u*`` of :func:`u_t_haider_levenspiel` (its velocity scale cancels)."""
     drho_g = (rho_p - rho_g) * g
-    d_star = d_p * np.cbrt(rho_g * drho_g / mu_g**2)
+    d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
     stokes, root = 18.0 / d_star**2, np.sqrt(d_star)
     return (stokes + (2.3348 - 1.7439 * 1.0) / root) / (stokes + (2.3348 - 1.7439 * phi_s) / root)
 
