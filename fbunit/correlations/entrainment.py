@@ -87,7 +87,10 @@ def surface_flux_wen_chen(
     >>> round(surface_flux_wen_chen(0.25, 0.05, 0.05, 1.2, 1.8e-5), 2)
     11.84
     """
-    return 3.07e-9 * rho_g**3.5 * g**0.5 * d_b * (u0 - u_mf) ** 2.5 / mu_g**2.5
+    # rho_g^3.5 (u0 - u_mf)^2.5 / mu_g^2.5 = rho_g s^2.5 with s = rho_g (u0 - u_mf) / mu_g;
+    # s^2.5 = s^2 sqrt(s): one square root instead of three fractional powers
+    s = rho_g * (u0 - u_mf) / mu_g
+    return 3.07e-9 * g**0.5 * d_b * rho_g * (s * s * np.sqrt(s))
 
 
 @correlation(
