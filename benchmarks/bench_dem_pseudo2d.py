@@ -54,11 +54,14 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=None,
                     help="1 on a shared, loaded machine (two threads then wait on each other)")
     ap.add_argument("--json", default=None, help="write the numbers to this file")
+    ap.add_argument("--progress", action="store_true",
+                    help="report the simulated time as it goes (the full case takes ~30-60 min)")
     a = ap.parse_args()
     case = {**CASE, "n_particles": a.n, "width": a.width}
     t0 = time.perf_counter()
     r = pseudo2d_bed(**case, e=0.9, mu=0.3, z_probe=PAPER["z_probe"], t_end=a.t_end,
-                     t_skip=a.t_skip, t_settle=a.t_settle, threads=a.threads)  # fmt: skip
+                     t_skip=a.t_skip, t_settle=a.t_settle, threads=a.threads,
+                     progress=a.progress)  # fmt: skip
     wall = time.perf_counter() - t0
     rows = [("dominant frequency [Hz]", PAPER["dominant_frequency"], r.dominant_frequency, 0.20),
             ("mean bed height [m]", PAPER["mean_bed_height"], r.mean_bed_height, 0.10),

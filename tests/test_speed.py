@@ -92,12 +92,22 @@ def test_design_table_reads_only_the_core_properties(monkeypatch):
     from fbunit.properties.coolprop_backend import CoolPropBackend
     from fbunit.table import design_table
 
+    T_table, P_table = np.linspace(400.0, 900.0, 4), [1e5, 3e5]
+    full = CoolPropBackend._array
+    others = []
+
     def refuse(self, T, P):
-        raise AssertionError("the design table evaluated cp, k and h")
+        # the blower's cp nodes at the intake state are the one six-property call a design
+        # makes (a few states, not the table's)
+        if np.isin(T, T_table).any() or np.isin(P, P_table).any():
+            raise AssertionError("the design table evaluated cp, k and h at its states")
+        others.append(np.size(T))
+        return full(self, T, P)
 
     monkeypatch.setattr(CoolPropBackend, "_array", refuse)
-    df = design_table("default", T=np.linspace(400.0, 900.0, 4), P=[1e5, 3e5])
+    df = design_table("default", T=T_table, P=P_table)
     assert df["error"].isna().all() and len(df) == 8
+    assert sum(others) < 50  # the intake's cp nodes, 20 K apart
 
 
 # --- the command line: no CoolProp or thermo where a command needs neither ----------------

@@ -300,9 +300,10 @@ def _ideal_cp(intake: Any, T: Any, known: dict[int, float] | None = None) -> Any
     nodes = T0 + _CP_NODE_STEP * np.arange(n)
     P0 = float(intake.P)
     known = {} if known is None else known
-    for j in range(n):  # a few states, each once (scalar states: cp alone, not the
-        if j not in known:  # six-property array loop)
-            known[j] = float(intake.at(float(nodes[j]), P0).cp)
+    missing = [j for j in range(n) if j not in known]
+    if missing:  # a few states of the intake (not the bed's), each once, in one array call
+        cp_new = np.atleast_1d(np.asarray(intake.at(nodes[missing], P0).cp, dtype=float))
+        known.update(zip(missing, cp_new.tolist()))
     cp_nodes = np.array([known[j] for j in range(n)])
     return np.interp(T, nodes, cp_nodes)
 
