@@ -42,8 +42,8 @@ from .._types import FloatOrArray
 from .._validate import POINTS, checked
 from ..correlations import davidson, kl_conversion
 from ..correlations.bubble_velocity import u_br_davidson_harrison, u_slug
-from ..correlations.classification import SLUG_FRACTION
-from ..errors import ConvergenceError, InputError, NotApplicable
+from ..correlations.classification import REGIMES, SLUG_FRACTION
+from ..errors import ConvergenceError, FbunitError, InputError, NotApplicable
 from ..registry import Quantity
 from .calcs_core import GAS, u_t_method
 from .design import Design, calc, derived, kept, partly
@@ -66,6 +66,31 @@ _POROUS_FORM = {
 BUBBLING = ("bubbling", "slugging")
 #: Regimes without bubbles, where the bubble fraction and the bypass are 0.
 NO_BUBBLES = ("fixed", "particulate")
+
+#: Every regime name :func:`fbunit.correlations.classification.regime` gives, sorted: a
+#: design's regimes as indices into it (:func:`regime_codes`) compare as integers, ten to
+#: twenty times faster than numpy strings.
+REGIME_NAMES: tuple[str, ...] = tuple(sorted(REGIMES))
+
+
+@kept
+def regime_codes(d: Design) -> Any:
+    """The design's regime at each point as an index into :data:`REGIME_NAMES`."""
+    reg = np.asarray(d.value("regime"))
+    names = np.asarray(REGIME_NAMES)
+    codes = np.searchsorted(names, reg)
+    if not np.all(names[np.minimum(codes, len(names) - 1)] == reg):
+        raise FbunitError(f"regime: a name outside {REGIME_NAMES}: {set(np.ravel(reg))}")
+    return codes
+
+
+def in_regimes(d: Design, names: tuple[str, ...]) -> Any:
+    """Where the design's regime is one of ``names`` (a bool array, or a bool)."""
+    codes = regime_codes(d)
+    out = np.zeros(np.shape(codes), dtype=bool)
+    for n in names:
+        out |= codes == REGIME_NAMES.index(n)
+    return _mask(out)
 
 _STABLE_REF = ("maximum stable bubble 2 u_t(2.7 d_p)^2/g: Davidson & Harrison (1963); "
                "Geldart (1992) Gas Fluidization Technology; K&L (1991) ch. 6")
@@ -157,9 +182,9 @@ def transport_velocity(d: Design) -> FloatOrArray:
 def bubbles_where(d: Design) -> Any:
     """Where the bed bubbles (bool, or bool array over the states); raises
     :class:`~fbunit.errors.NotApplicable` with the reason where it bubbles nowhere."""
-    reg = np.asarray(d.value("regime"))
-    ok = np.isin(reg, BUBBLING)
+    ok = np.asarray(in_regimes(d, BUBBLING))
     if not ok.any():
+        reg = np.asarray(d.value("regime"))
         raise NotApplicable(regime_reason(d, reg), reason_at=regime_reason_at(reg))
     return _mask(ok)
 
@@ -277,7 +302,7 @@ def _d_b_at(d: Design, z: Any) -> Quantity:
         g = Quantity(g.value, False, g.correlation, g.messages + no_stable, method=g.method,
                      kind="correlation", reference=g.reference, range_known=g.range_known)
     D_t = np.asarray(d.value("D_t"))
-    slug = np.asarray(d.value("regime")) == "slugging"
+    slug = np.asarray(in_regimes(d, ("slugging",)))
     wall = np.where(slug, 1.0, SLUG_FRACTION) * D_t
     cap = np.minimum(d_max, wall)
     grown = np.asarray(g.value)
@@ -353,7 +378,7 @@ def _u_b(d: Design) -> Any:
     D_t = d.value("D_t")
     q = d.evaluate("u_b", _where=ok, u0=u0, u_mf=u_e, d_b=d.value("d_b"), D_t=D_t)
     q = _u_b_geldart_a(d, q, ok, u0, u_e, D_t)
-    slug = np.asarray(d.value("regime")) == "slugging"
+    slug = np.asarray(in_regimes(d, ("slugging",)))
     if np.any(slug):  # Stewart & Davidson (1967), K&L eq. (5.22): u0 - u_mf + 0.35 (g D_t)^0.5
         u_s = np.asarray(u0) - np.asarray(u_e) + np.asarray(u_slug(D_t))
         ref = ("Stewart & Davidson (1967); K&L (1991) eq. (5.22): slugs rise at "
@@ -419,7 +444,7 @@ def _cloud_ratio(d: Design) -> Any:
 def _own(d: Design, value_where_bubbling: Any, fill: float, label: str, ok: Any) -> Any:
     """A quantity with its own answer ``fill`` where the bed has no bubbles."""
     reg = np.asarray(d.value("regime"))
-    quiet = np.isin(reg, NO_BUBBLES)
+    quiet = np.asarray(in_regimes(d, NO_BUBBLES))
     applies = np.asarray(ok) | quiet
     if not applies.any():
         raise NotApplicable(regime_reason(d, reg), reason_at=regime_reason_at(reg))
@@ -542,7 +567,7 @@ def _K_ce(d: Design) -> Any:
 def _conversion(d: Design) -> Any:
     ok = np.asarray(_ok_or_none(d))
     reg = np.asarray(d.value("regime"))
-    quiet = np.isin(reg, NO_BUBBLES)
+    quiet = np.asarray(in_regimes(d, NO_BUBBLES))
     if not (ok | quiet).any():
         raise NotApplicable(regime_reason(d, reg))
     plug = d.value("conversion_plug_flow")

@@ -23,7 +23,6 @@ import numpy as np
 
 from ..correlations import classification as cls
 from ..correlations import expansion, groups
-from ..errors import FbunitError
 from ..registry import Quantity
 from .calcs_core import GAS, _bed_args
 from .design import Design, calc, derived
@@ -70,17 +69,16 @@ def _rj(d: Design) -> Quantity:
 @calc("fluidisation_type", "-", "type", "particulate or bubbling (aggregative) at u0: follows "
       "the regime, never contradicts it (rj_criterion is the chapter's indicator)")
 def _fluidisation_type(d: Design) -> Quantity:
-    reg = np.asarray(d.value("regime"))
-    kind = np.full(reg.shape, "", dtype=f"<U{max(map(len, _TYPE_OF_REGIME.values()))}")
-    for r, t in _TYPE_OF_REGIME.items():  # one comparison per regime, not a call per point
-        kind[reg == r] = t
-    if not np.all(kind != ""):
-        raise FbunitError(f"fluidisation_type: a regime with no type: {set(reg[kind == ''])}")
+    from .calcs_bubbles import REGIME_NAMES, in_regimes, regime_codes
+
+    # by the regimes' integer codes: one gather, no string comparisons
+    kind = np.asarray([_TYPE_OF_REGIME[r] for r in REGIME_NAMES])[regime_codes(d)]
     value = str(kind) if kind.ndim == 0 else kind
     rj = np.asarray(d.value("rj_criterion"))
-    says = np.where(rj < 100.0, "particulate", "bubbling")
-    fluid = np.isin(kind, ("particulate", "bubbling"))
-    disagree = fluid & (says != kind)
+    says_particulate = rj < 100.0
+    particulate = np.asarray(in_regimes(d, ("particulate",)))
+    bubbling = np.asarray(in_regimes(d, ("bubbling", "slugging")))
+    disagree = (particulate & ~says_particulate) | (bubbling & says_particulate)
     if np.any(disagree) and d.unit.is_liquid:
         d.warnings.append(
             "fluidisation_type: the Romero-Johanson indicator (> 100) suggests aggregative "

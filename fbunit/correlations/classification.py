@@ -39,6 +39,7 @@ from .regime_velocities import u_c, u_mb, u_ms, u_se
 StrOrArray: TypeAlias = str | NDArray[np.str_]
 
 __all__ = [
+    "REGIMES",
     "geldart_group",
     "geldart_group_geldart_1973",
     "FluidisationType",
@@ -346,9 +347,10 @@ def slugging_possible(
     return bool(ok) if np.ndim(ok) == 0 else ok
 
 
-#: The regimes of :func:`regime`, by its integer code.
-_REGIME_NAMES = np.array(["transport", "fixed", "particulate", "bubbling", "slugging",
-                          "turbulent", "fast"])
+#: The regimes :func:`regime` gives, in the order of its integer codes.
+REGIMES: tuple[str, ...] = ("transport", "fixed", "particulate", "bubbling", "slugging",
+                            "turbulent", "fast")
+_REGIME_NAMES = np.array(REGIMES)
 
 
 def regime(
