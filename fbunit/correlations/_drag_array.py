@@ -128,7 +128,7 @@ def _barati_dlncd_dlnre(Re: np.ndarray) -> np.ndarray:
 
 
 class UniformTable:
-    """``ln Re_t(ln Ar)`` on Barati's part of a drag curve, as cubic Hermite pieces on nodes
+    """``Re_t(ln Ar)`` on Barati's part of a drag curve, as cubic Hermite pieces on nodes
     evenly spaced in ``ln Ar`` (step ``h``): a point's piece is found by arithmetic, not by
     a search, and the nodes are close enough that no Newton step is needed.
 
@@ -155,16 +155,18 @@ class UniformTable:
         for _ in range(3):  # Newton: quadratic, 1e-7 -> 1e-14 -> the last bit
             Re = np.exp(y)
             y = y - (lnar(y) - x) / (2.0 + _barati_dlncd_dlnre(Re))
-        s = 1.0 / (2.0 + _barati_dlncd_dlnre(np.exp(y)))  # d ln Re / d ln Ar at the nodes
-        dy = np.diff(y) / h
+        Re = np.exp(y)
+        # Re itself (not ln Re) is interpolated, so no exp per point: slopes dRe/dln Ar
+        s = Re / (2.0 + _barati_dlncd_dlnre(Re))
+        dy = np.diff(Re) / h
         c1 = s[:-1]
         c2 = (3.0 * dy - 2.0 * s[:-1] - s[1:]) / h
         c3 = (s[:-1] + s[1:] - 2.0 * dy) / (h * h)
         self.x0, self.x1, self.h = x0, x1, h  # nodes run past x1; points beyond it do not
-        self.coef = (y[:-1].copy(), c1, c2, c3)
+        self.coef = (Re[:-1].copy(), c1, c2, c3)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
-        """``ln Re_t`` at ``x = ln Ar`` (``x0 <= x <= x1``)."""
+        """``Re_t`` at ``x = ln Ar`` (``x0 <= x <= x1``)."""
         u = (x - self.x0) * (1.0 / self.h)
         i = u.astype(np.intp)
         np.clip(i, 0, self.coef[0].size - 1, out=i)

@@ -213,13 +213,16 @@ def _sphere_array(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade):
         return _sphere_newton(d_p, rho_p, rho_g, mu_g, Method, kinks, per_decade)
     ut = _uniform_table(Method)
     given = [np.asarray(x, dtype=float) for x in (d_p, rho_p, rho_g, mu_g)]
+    d_, rp_, rg_, mu_ = given
     d, rp, rg, mu = np.broadcast_arrays(*given)
-    lnA = np.log(np.broadcast_to(archimedes(*given), d.shape))
+    # ln Ar = 3 ln d_p + ln(rho_g (rho_p - rho_g) g / mu_g^2): the logarithms on the inputs
+    # as given (a few sizes; the states), one sum on the full shape
+    lnA = np.broadcast_to(3.0 * np.log(d_) + np.log(rg_ * (rp_ - rg_) * G / mu_**2), d.shape)
     inside = (lnA >= max(ut.x0, math.log(_AR_STOKES))) & (lnA <= ut.x1)
     if inside.all():
-        return np.exp(ut(lnA)) * mu / (rg * d)
+        return ut(lnA) * (mu_ / rg_) / d_
     u = _sphere_newton(d, rp, rg, mu, Method, kinks, per_decade, skip=inside)
-    u[inside] = np.exp(ut(lnA[inside])) * mu[inside] / (rg[inside] * d[inside])
+    u[inside] = ut(lnA[inside]) * mu[inside] / (rg[inside] * d[inside])
     return u
 
 
@@ -727,8 +730,9 @@ def _hl_shape_ratio(d_p: Any, rho_p: Any, rho_g: Any, mu_g: Any, phi_s: Any, g: 
     ``u*`` of :func:`u_t_haider_levenspiel` (its velocity scale cancels)."""
     drho_g = (rho_p - rho_g) * g
     d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
-    stokes, root = 18.0 / d_star**2, np.sqrt(d_star)
-    return (stokes + (2.3348 - 1.7439 * 1.0) / root) / (stokes + (2.3348 - 1.7439 * phi_s) / root)
+    # (18/d*^2 + a/d*^0.5) / (18/d*^2 + b/d*^0.5) = (18 + a w) / (18 + b w), w = d*^1.5
+    w = d_star * np.sqrt(d_star)
+    return (18.0 + (2.3348 - 1.7439 * 1.0) * w) / (18.0 + (2.3348 - 1.7439 * phi_s) * w)
 
 
 #: Default method by shape: ``_DEFAULT_BY_SPHERE[phi_s == 1]``: the sphere curve, and for
