@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import inspect
 import math
+import os
 import sys
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar, overload
@@ -19,6 +20,12 @@ import numpy as np
 
 from ._domains import DOMAINS, POINTS, RELATIONS, TYPES, Domain
 from .errors import FbunitError, InputError
+
+#: The package's directory as its modules' code names it (abspath, and as imported): a call
+#: from code there has had its inputs checked where they entered (the bed's spec, a public
+#: function's own wrapper), so :func:`checked` checks only calls from outside.
+_PACKAGE_DIRS = (os.path.dirname(os.path.abspath(__file__)) + os.sep,
+                 os.path.dirname(__file__) + os.sep)
 
 # the tables live in fbunit._domains; they are named here so that one import gives the rule
 _TABLES = (DOMAINS, POINTS, RELATIONS, TYPES)
@@ -548,7 +555,10 @@ def checked(
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        args, kwargs = checker(args, kwargs)
+        # inputs from outside the package are checked; fbunit's own calls pass checked
+        # values (the result is checked either way)
+        if not sys._getframe(1).f_code.co_filename.startswith(_PACKAGE_DIRS):
+            args, kwargs = checker(args, kwargs)
         try:
             res = func(*args, **kwargs)
         except (ArithmeticError, ValueError, TypeError) as e:

@@ -39,7 +39,6 @@ from __future__ import annotations
 
 import difflib
 import inspect
-import os
 import sys
 import warnings
 from collections.abc import Callable, Iterable, Mapping
@@ -48,7 +47,7 @@ from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
 
-from ._validate import check_kwargs, checked
+from ._validate import _PACKAGE_DIRS, check_kwargs, checked
 from .errors import InputError, OutOfRangeWarning
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -71,9 +70,6 @@ Kind = Literal["correlation", "definition", "given", "balance", "property"]
 KINDS: tuple[str, ...] = get_args(Kind)
 _KIND_SET = frozenset(KINDS)
 
-_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__)) + os.sep
-#: the package's directory as its modules' code names it (abspath, and as imported)
-_PACKAGE_DIRS = (_PACKAGE_DIR, os.path.dirname(__file__) + os.sep)
 
 
 def _external_stacklevel() -> int:
@@ -85,7 +81,7 @@ def _external_stacklevel() -> int:
     """
     frame = sys._getframe(1)
     level = 1
-    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
+    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIRS):
         frame = frame.f_back  # type: ignore[assignment]
         level += 1
     return level

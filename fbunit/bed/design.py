@@ -320,10 +320,12 @@ class Design:
         return q
 
     def _propagate(self, c: Calc, q: Quantity) -> Quantity:
-        """AND the validity and applicability of the inputs into ``q``; record the edges."""
+        """AND the validity and applicability of the inputs into ``q``; record the edges;
+        name the record after the recipe (one copy of it)."""
         inputs = tuple(self._deps.get(c.name, ()))
         if q.value is None:
-            return q.evolve(inputs=inputs)
+            return q.evolve(inputs=inputs, name=c.name, unit=c.unit, symbol=c.symbol,
+                            description=c.description)
         valid, applies, reason, why_at = q.valid, q.applies, q.reason, q.reason_at
         bad: list[str] = []
         for n in inputs:
@@ -351,7 +353,8 @@ class Design:
             valid = _or(valid, np.logical_not(applies))
         messages = q.messages + tuple(f"input {n} is out of range" for n in bad)
         return q.evolve(valid=valid, applies=applies, reason=reason, reason_at=why_at,
-                       messages=messages, inputs=inputs)
+                        messages=messages, inputs=inputs, name=c.name, unit=c.unit,
+                        symbol=c.symbol, description=c.description)
 
     def out_of_range_causes(self, name: str) -> list[str]:
         """The quantities up the dependency graph of ``name`` (itself included) that are out
@@ -589,12 +592,11 @@ def _not_applicable_column(qs: list[Quantity], shape: tuple[int, ...]) -> Any:
 
 
 def _to_quantity(c: Calc, res: Any) -> Quantity:
+    """A recipe's result as a record (named after ``c`` by :meth:`Design._propagate`)."""
     if isinstance(res, Quantity):
-        return res.evolve(name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)
+        return res
     if isinstance(res, tuple):  # the older recipe form (value, method, reference[, valid])
         value, method, reference = res[:3]
         valid = res[3] if len(res) > 3 else True
-        res = derived(value, method, reference, valid)
-    else:
-        res = derived(res, "definition")
-    return res.evolve(name=c.name, unit=c.unit, symbol=c.symbol, description=c.description)
+        return derived(value, method, reference, valid)
+    return derived(res, "definition")

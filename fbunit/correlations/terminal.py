@@ -729,9 +729,9 @@ def _hl_shape_ratio(d_p: Any, rho_p: Any, rho_g: Any, mu_g: Any, phi_s: Any, g: 
     """Haider & Levenspiel's ``u_t(phi_s) / u_t(1)`` at the same ``d*``: the ratio of the
     ``u*`` of :func:`u_t_haider_levenspiel` (its velocity scale cancels)."""
     drho_g = (rho_p - rho_g) * g
-    d_star = d_p * (rho_g * drho_g / mu_g**2) ** (1.0 / 3.0)
-    # (18/d*^2 + a/d*^0.5) / (18/d*^2 + b/d*^0.5) = (18 + a w) / (18 + b w), w = d*^1.5
-    w = d_star * np.sqrt(d_star)
+    # (18/d*^2 + a/d*^0.5) / (18/d*^2 + b/d*^0.5) = (18 + a w) / (18 + b w) with
+    # w = d*^1.5 = d_p^1.5 (rho_g drho g / mu^2)^0.5: square roots, no fractional power
+    w = d_p * np.sqrt(d_p) * (np.sqrt(rho_g * drho_g) / mu_g)
     return (18.0 + (2.3348 - 1.7439 * 1.0) * w) / (18.0 + (2.3348 - 1.7439 * phi_s) * w)
 
 
