@@ -149,6 +149,8 @@ class Correlation:
                     valid = False
             else:
                 a = np.asarray(v, dtype=float)
+                if a.size and lo <= a.min() and a.max() <= hi:  # False for a NaN
+                    continue  # in range everywhere: valid stays as it is (a bool)
                 ok_a = (a >= lo) & (a <= hi)
                 if not np.all(ok_a):
                     bad = a[~ok_a]
