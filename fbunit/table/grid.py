@@ -290,17 +290,30 @@ def _not_applicable(na_names: list[tuple[Any, np.ndarray]], na_at: np.ndarray,
     """Per point, the quantities that do not apply there grouped by why (None where all
     apply): ``"d_b, u_b: fixed bed; ..."``.  One label per distinct pattern of (quantity,
     reason) over the points, not one per point."""
+    import pandas as pd
+
     col = np.full(n, None, dtype=object)
     at = np.flatnonzero(na_at)
     reasons: dict[str, int] = {}
     codes = np.full((at.size, len(na_names)), -1, dtype=np.intp)
+    factorized: dict[tuple[int, bytes], Any] = {}  # (reason array, points) -> codes
     for k, (q, mask) in enumerate(na_names):
         m = mask[at]
         if q.reason_at is None:
             codes[m, k] = reasons.setdefault(q.reason, len(reasons))
             continue
-        why = np.asarray(np.ravel(q.reason_at), dtype=object)[at[m]].tolist()
-        codes[m, k] = [reasons.setdefault(str(r) or q.reason, len(reasons)) for r in why]
+        # the few distinct reasons (hashed, not sorted), then one gather: no per-point loop;
+        # once per reason array and set of points (quantities that inherit their reasons
+        # from one model share both)
+        key = (id(q.reason_at), m.tobytes())
+        seen = factorized.get(key)
+        if seen is None:
+            seen = factorized[key] = pd.factorize(
+                np.asarray(np.ravel(q.reason_at), dtype=object)[at[m]], use_na_sentinel=False)
+        why, distinct = seen
+        code_of = np.array([reasons.setdefault(str(r) or q.reason, len(reasons))
+                            for r in distinct], dtype=np.intp)
+        codes[m, k] = code_of[why]
     text = list(reasons)
     first, inverse = _row_patterns(codes, len(reasons) + 1)
     patterns = codes[first]
