@@ -608,6 +608,14 @@ def _text(col: np.ndarray) -> Any:
         idx = np.zeros(col.size, dtype=np.intp)
         one = np.array([col[0]], dtype=object)
         return one[idx] if dtype is None else pd.array(one, dtype=dtype).take(idx)
+    if col.dtype.kind == "U" and col.size:
+        # a few distinct values (a regime, a group, a phase): found on a sample, checked
+        # against every point, then one gather instead of converting each string
+        distinct = np.unique(col[:: max(1, col.size // 256)])
+        idx = np.minimum(np.searchsorted(distinct, col), distinct.size - 1)
+        if (distinct[idx] == col).all():
+            one = distinct.astype(object)
+            return one[idx] if dtype is None else pd.array(one, dtype=dtype).take(idx)
     col = col.astype(object)
     return col if dtype is None else pd.array(col, dtype=dtype)
 
