@@ -141,3 +141,39 @@ def test_out_of_range_warning():
     with pytest.warns(OutOfRangeWarning, match="phi_s"):
         res = terminal.u_t(1e-4, 2500.0, 1.2, 1.8e-5, phi_s=0.3, full=True)
     assert res.valid is False
+
+
+@pytest.mark.parametrize("method", ["fluids", "fluids_barati"])
+def test_uniform_table_matches_v_terminal_over_random_states(method):
+    # the uniform ln Ar table (no per-point solve) against fluids' own secant solve per point,
+    # over 4,000 random states from Stokes flow to Re ~ 5e4: fluids' xtol is 1e-12, the table
+    # is held to that
+    rng = np.random.default_rng(7)
+    n = 4000
+    d = 10 ** rng.uniform(-5, -2.3, n)
+    rp = rng.uniform(500.0, 8000.0, n)
+    rg = 10 ** rng.uniform(-1, 1.3, n)
+    mu = rng.uniform(1e-5, 5e-5, n)
+    got = getattr(terminal, f"u_t_{method}")(d, rp, rg, mu)
+    Method = terminal.SPHERE_DRAG[method][0]
+    want = np.array([v_terminal(*x, Method=Method) for x in zip(d, rp, rg, mu)])
+    np.testing.assert_allclose(got, want, rtol=1e-12)
+
+
+def test_barati_kernels_match_fluids():
+    # the numpy Barati curve, its exp-form tanh and its analytic slope against fluids' scalar
+    # drag_sphere (slope by central differences of fluids' function: ~1e-8)
+    from fluids.drag import drag_sphere
+
+    from fbunit.correlations import _drag_array as da
+
+    Re = np.geomspace(0.011, 1.9e5, 400)
+    cd = np.array([drag_sphere(r, Method="Barati") for r in Re])
+    np.testing.assert_allclose(da._barati_array(Re), cd, rtol=1e-14)
+    h = 1e-5
+    up = np.array([drag_sphere(r * (1 + h), Method="Barati") for r in Re])
+    dn = np.array([drag_sphere(r * (1 - h), Method="Barati") for r in Re])
+    slope = (np.log(up) - np.log(dn)) / (np.log1p(h) - np.log1p(-h))
+    np.testing.assert_allclose(da._barati_dlncd_dlnre(Re), slope, rtol=1e-7, atol=1e-9)
+    x = np.linspace(0.0, 40.0, 2001)
+    np.testing.assert_allclose(da._tanh_pos(x), np.tanh(x), rtol=0, atol=4e-16)

@@ -14,18 +14,25 @@ the sphere curve to Haider-Levenspiel itself made it jump by up to 18 % between
 Arrays and the fluids methods
 -----------------------------
 ``fluids.drag.v_terminal`` is scalar-only (a secant solve per call).  For a sphere
-``Re_t`` is a function of ``Ar`` alone, so for array input the curve is tabulated
-once per call over the array's range and interpolated: nodes log-spaced in
-``Re_t`` (20 per decade, 80 for Morrison; plus the break points of the default drag curve), their
-``Ar = (3/4) C_D(Re) Re^2`` evaluated exactly from the same fluids drag function
-(no root solve), and a piecewise-cubic Hermite interpolant of ``ln Re_t(ln Ar)``
-(:class:`scipy.interpolate.CubicHermiteSpline`, the PCHIP family) with the exact
-slopes ``1/(2 + dln C_D/dln Re)``, one piece per smooth segment of the drag curve.
-The interpolant alone agrees with per-point ``v_terminal`` to about 2e-7 relative; one
-Newton step on the exact force balance per point (one fluids drag call, about 1.6 us)
-brings that to about 1e-13, so an array design gives the numbers of the scalar path
-(test ``test_array_matches_per_point``).  Below ``Ar = 0.18`` (``Re = 0.01`` in
-Stokes flow) fluids returns Stokes' law, and so does this path, exactly.
+``Re_t`` is a function of ``Ar`` alone, so array input is served by tables of that curve:
+
+* on Barati's part of the curve (Re 0.1 to 2.1e5 for the default ``fluids``, 0.01 to 2e5 for
+  ``fluids_barati``) a table uniform in ``ln Ar`` (:class:`._drag_array.UniformTable`, built
+  once per process, about 25 ms): ~11,700 nodes whose ``Re_t`` is solved by Newton's method
+  with the analytic slope of Barati's curve, cubic Hermite pieces found by arithmetic; it
+  agrees with per-point ``v_terminal`` to about 5e-15 relative, with no per-point solve;
+* elsewhere (the Stokes blend below Re = 0.1, Barati_high, Morrison's curve) nodes log-spaced
+  in ``Re_t`` (20 per decade, 80 for Morrison; plus the break points of the curve) over whole
+  decades around the array's span (kept, up to 64 tables), their
+  ``Ar = (3/4) C_D(Re) Re^2`` evaluated exactly from the same fluids drag function, a
+  piecewise-cubic Hermite interpolant of ``ln Re_t(ln Ar)``
+  (:class:`scipy.interpolate.CubicHermiteSpline`) with the exact slopes
+  ``1/(2 + dln C_D/dln Re)``, one piece per smooth segment, and one Newton step on the exact
+  force balance per point, which brings the table's ~2e-7 to about 1e-13.
+
+Either way an array design gives the numbers of the scalar path (test
+``test_array_matches_per_point``).  Below ``Ar = 0.18`` (``Re = 0.01`` in Stokes flow) fluids
+returns Stokes' law, and so does this path, exactly.
 
 References
 ----------
@@ -199,7 +206,7 @@ _BARATI_SPAN: dict[str | None, tuple[float, float]] = {
 @lru_cache(maxsize=4)
 def _uniform_table(Method: str | None) -> UniformTable:
     """The :class:`UniformTable` of a Method whose curve is Barati's over
-    :data:`_BARATI_SPAN` (built once: about 11,000 nodes, a few milliseconds)."""
+    :data:`_BARATI_SPAN` (built once per process: about 11,700 nodes, about 25 ms)."""
     kinks, per_decade = next((k, p) for M, k, _, p in SPHERE_DRAG.values() if M == Method)
     Re_a, Re_b = _BARATI_SPAN[Method]
     coarse = _table_for(Re_a, Re_b, Method, kinks, per_decade)
