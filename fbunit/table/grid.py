@@ -424,7 +424,7 @@ def _run_task(task: _Task, fluids: FluidCache) -> _Result:
         warnings.simplefilter("ignore")
         try:
             fluid = fluids.fluid(task.source, task.T, task.P)
-            if np.not_equal(_phase_error(task, fluid), None).any():
+            if _phase_error(task, fluid).astype(bool).any():  # a text where refused, else None
                 return _pointwise(task)
             design = _make_unit(task.case, task.overrides, fluid).size()
             values, meta, valid, oor = _collect(design, n)
