@@ -82,7 +82,7 @@ def _exp_small(x: np.ndarray) -> np.ndarray:
 
 class ReTable:
     """The piecewise interpolant of ``ln Re_t(ln Ar)`` built by
-    :func:`fbunit.correlations.terminal._re_table`, flattened for evaluation: the pieces'
+    :func:`fbunit.correlations._terminal_sphere._re_table`, flattened for evaluation: the pieces'
     break points in one sorted array and their cubics' coefficients as rows (one gather per
     point).  A point on a piece's end belongs to that piece."""
 
