@@ -90,7 +90,7 @@ def surface_flux_wen_chen(
     # rho_g^3.5 (u0 - u_mf)^2.5 / mu_g^2.5 = rho_g s^2.5 with s = rho_g (u0 - u_mf) / mu_g;
     # s^2.5 = s^2 sqrt(s): one square root instead of three fractional powers
     s = rho_g * (u0 - u_mf) / mu_g
-    return 3.07e-9 * g**0.5 * d_b * rho_g * (s * s * np.sqrt(s))
+    return v.out(3.07e-9 * g**0.5 * d_b * rho_g * (s * s * np.sqrt(s)))
 
 
 @correlation(
