@@ -27,6 +27,11 @@ from .errors import FbunitError, InputError
 _PACKAGE_DIRS = (os.path.dirname(os.path.abspath(__file__)) + os.sep,
                  os.path.dirname(__file__) + os.sep)
 
+
+def _inside(depth: int) -> bool:
+    """Whether the caller ``depth`` frames above this function's caller is fbunit's code."""
+    return sys._getframe(depth + 1).f_code.co_filename.startswith(_PACKAGE_DIRS)
+
 # the tables live in fbunit._domains; they are named here so that one import gives the rule
 _TABLES = (DOMAINS, POINTS, RELATIONS, TYPES)
 
@@ -557,7 +562,7 @@ def checked(
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         # inputs from outside the package are checked; fbunit's own calls pass checked
         # values (the result is checked either way)
-        if not sys._getframe(1).f_code.co_filename.startswith(_PACKAGE_DIRS):
+        if not _inside(1):
             args, kwargs = checker(args, kwargs)
         try:
             res = func(*args, **kwargs)

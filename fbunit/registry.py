@@ -47,7 +47,7 @@ from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
 
-from ._validate import _PACKAGE_DIRS, check_kwargs, checked
+from ._validate import _PACKAGE_DIRS, _inside, check_kwargs, checked
 from .errors import InputError, OutOfRangeWarning
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -449,7 +449,7 @@ class Registry:
         checked twice.
         """
         entry = self.get(quantity, method)
-        if not sys._getframe(1).f_code.co_filename.startswith(_PACKAGE_DIRS):
+        if not _inside(1):
             kwargs = check_kwargs(entry.func, kwargs)
         value = entry.call(**kwargs)
         valid, messages = entry.check(value, kwargs)

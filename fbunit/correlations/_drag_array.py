@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 from fluids.drag import drag_sphere
+from scipy.interpolate import CubicHermiteSpline
 
 
 def _tanh_pos(x: np.ndarray) -> np.ndarray:
@@ -28,16 +29,25 @@ def _tanh_pos(x: np.ndarray) -> np.ndarray:
     return 1.0 - 2.0 / (e + 1.0)
 
 
+#: Barati's curve (fluids.drag.Barati): ``a tanh(b / Re)`` terms, then
+#: ``c1 tanh(c2 / (Re + c3)) + c4``.
+_BARATI_TERMS = ((5.4856e9, 4.3774e-9), (0.0709, 700.6574), (0.3894, 74.1539),
+                 (-0.1198, 7429.0843))
+_BARATI_LAST = (1.7174, 9.9851, 2.3384, 0.4744)
+
+
 def _barati_array(Re: np.ndarray) -> np.ndarray:
-    """:func:`fluids.drag.Barati` on an array (the same expression, numpy's tanh; to a unit
-    in the last place)."""
+    """:func:`fluids.drag.Barati` on an array (the same expression, the tanh of
+    :func:`_tanh_pos`; to a unit in the last place)."""
     Re_inv = 1.0 / Re
-    x = 4.3774e-9 * Re_inv
+    (a0, b0), *rest = _BARATI_TERMS
+    x = b0 * Re_inv
     # tanh(x) = x - x^3/3 + 2x^5/15 - ...: exact in double precision for x < 1e-5
-    t0 = x * (1.0 - x * x / 3.0) if x.max(initial=0.0) < 1e-5 else np.tanh(x)
-    return (5.4856e9 * t0 + 0.0709 * _tanh_pos(700.6574 * Re_inv)
-            + 0.3894 * _tanh_pos(74.1539 * Re_inv) - 0.1198 * _tanh_pos(7429.0843 * Re_inv)
-            + 1.7174 * _tanh_pos(9.9851 / (Re + 2.3384)) + 0.4744)
+    cd = a0 * (x * (1.0 - x * x / 3.0) if x.max(initial=0.0) < 1e-5 else np.tanh(x))
+    for a, b in rest:
+        cd = cd + a * _tanh_pos(b * Re_inv)
+    c1, c2, c3, c4 = _BARATI_LAST
+    return cd + c1 * _tanh_pos(c2 / (Re + c3)) + c4
 
 
 #: Where :func:`fluids.drag.drag_sphere` (Method None) switches from Barati to Barati_high.
@@ -86,7 +96,7 @@ class ReTable:
     break points in one sorted array and their cubics' coefficients as rows (one gather per
     point).  A point on a piece's end belongs to that piece."""
 
-    __slots__ = ("brk", "coef", "lnA_max")
+    __slots__ = ("brk", "coef")
 
     brk: np.ndarray
     coef: tuple[np.ndarray, ...]
@@ -95,7 +105,6 @@ class ReTable:
         self.brk = np.concatenate([pieces[0][1].x[:1]] + [sp.x[1:] for _, sp in pieces])
         c = np.concatenate([sp.c for _, sp in pieces], axis=1)
         self.coef = tuple(np.ascontiguousarray(row) for row in c)
-        self.lnA_max = pieces[-1][0]
 
     def __call__(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``ln Re_t`` and its slope ``d ln Re_t / d ln Ar`` at ``x = ln Ar`` (Horner's rule
@@ -108,12 +117,6 @@ class ReTable:
         return ((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2
 
 
-#: Barati's tanh terms ``a tanh(b / Re)`` (fluids.drag.Barati), and the last one
-#: ``1.7174 tanh(9.9851 / (Re + 2.3384))``.
-_BARATI_TERMS = ((5.4856e9, 4.3774e-9), (0.0709, 700.6574), (0.3894, 74.1539),
-                 (-0.1198, 7429.0843))
-
-
 def _barati_dlncd_dlnre(Re: np.ndarray) -> np.ndarray:
     """``d ln C_D / d ln Re`` of Barati's curve, analytically (d tanh(u) = 1 - tanh(u)^2)."""
     cd = _barati_array(Re)
@@ -121,9 +124,10 @@ def _barati_dlncd_dlnre(Re: np.ndarray) -> np.ndarray:
     for a, b in _BARATI_TERMS:
         t = np.tanh(b / Re)
         dcd -= a * (1.0 - t * t) * b / (Re * Re)
-    s = Re + 2.3384
-    t = np.tanh(9.9851 / s)
-    dcd -= 1.7174 * (1.0 - t * t) * 9.9851 / (s * s)
+    c1, c2, c3, _ = _BARATI_LAST
+    s = Re + c3
+    t = np.tanh(c2 / s)
+    dcd -= c1 * (1.0 - t * t) * c2 / (s * s)
     return Re * dcd / cd
 
 
@@ -156,14 +160,11 @@ class UniformTable:
             Re = np.exp(y)
             y = y - (lnar(y) - x) / (2.0 + _barati_dlncd_dlnre(Re))
         Re = np.exp(y)
-        # Re itself (not ln Re) is interpolated, so no exp per point: slopes dRe/dln Ar
-        s = Re / (2.0 + _barati_dlncd_dlnre(Re))
-        dy = np.diff(Re) / h
-        c1 = s[:-1]
-        c2 = (3.0 * dy - 2.0 * s[:-1] - s[1:]) / h
-        c3 = (s[:-1] + s[1:] - 2.0 * dy) / (h * h)
+        # Re itself (not ln Re) is interpolated, so no exp per point: slopes dRe/dln Ar;
+        # scipy's Hermite cubics, evaluated here by arithmetic on the uniform nodes
+        c = CubicHermiteSpline(x, Re, Re / (2.0 + _barati_dlncd_dlnre(Re))).c
         self.x0, self.x1, self.h = x0, x1, h  # nodes run past x1; points beyond it do not
-        self.coef = (Re[:-1].copy(), c1, c2, c3)
+        self.coef = tuple(np.ascontiguousarray(c[k]) for k in (3, 2, 1, 0))
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """``Re_t`` at ``x = ln Ar`` (``x0 <= x <= x1``)."""
