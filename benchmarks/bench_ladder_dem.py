@@ -8,8 +8,10 @@ Prints, for every measured row a cohesionless DEM can represent (Geldart B and D
 the DEM's U_mf and eps_mf, Level 0 (Wen & Yu) and the errors; then what calibration
 buys: the DEM run once per powder at room temperature, carried to the hot rows by
 :func:`fbunit.dem.calibration.u_mf_dem_calibrated`; and the 1 mm glass reference against
-Ergun at the DEM's own eps_mf.  No measured eps_mf is given by these sources; the DEM's
-is printed beside Wen & Yu's estimate 1/(phi_s eps^3) = 14 (0.415 for spheres).
+Ergun at the DEM's own eps_mf.  Where the source gives the voidage at U_mf
+(:func:`fbunit.ladder.data.eps_mf_reported`: Geldart's eps_MB for the Diakon cuts that
+bubble at U_mf) it is printed beside the DEM's, with Ergun at it: the U_mf a DEM that
+reached the source's voidage would give, since the DEM follows Ergun at its own voidage.
 """
 
 from __future__ import annotations
@@ -24,11 +26,7 @@ from fbunit.correlations.umf import u_mf_ergun
 from fbunit.dem import dem_rows, level_of, u_mf
 from fbunit.dem.calibration import calibration_from_sweep, u_mf_dem_calibrated
 from fbunit.errors import OutOfRangeWarning
-
-try:  # the ladder's loader (fbunit.ladder, a package after the ladder split)
-    from fbunit.ladder import load_umf_data
-except ImportError:  # pragma: no cover
-    from fbunit.ladder.data import load_umf_data
+from fbunit.ladder.data import eps_mf_reported, load_umf_data
 
 
 def main() -> None:
@@ -39,6 +37,7 @@ def main() -> None:
     warnings.simplefilter("ignore", OutOfRangeWarning)
     data = load_umf_data()
     rows = dem_rows(data)
+    eps_rep = eps_mf_reported(data)
     print(f"{len(rows.use)} of {len(data)} rows are Geldart B/D; {rows.note()}")
     out: dict = {"rows": {}, "left_out": {str(k): v for k, v in rows.left_out.items()}}
     couplings = ("plug", "2d") if a.two_d else ("plug",)
@@ -62,6 +61,12 @@ def main() -> None:
                   f"{s.u_mf:7.4f} {e:+6.1%} {s.eps_mf:7.3f} {w:7.4f} {e0:+6.1%} {dt:5.1f}")
             out["rows"][f"{c}:{i}"] = {"measured": r.u_mf, "dem": s.u_mf, "eps_mf": s.eps_mf,
                                        "wen_yu": w, "s": dt, "level": s.level}
+            er = float(eps_rep.loc[i])
+            if er == er:  # the source gives the voidage at U_mf
+                ue = float(u_mf_ergun(r.d_p, r.rho_p, r.rho_g, r.mu_g, er))
+                print(f"    the source's eps_mf {er:.3f} (DEM {s.eps_mf - er:+.3f}); Ergun "
+                      f"there {ue:.4f} m/s ({ue / r.u_mf - 1:+.1%} of the measured U_mf)")
+                out["rows"][f"{c}:{i}"].update(eps_mf_source=er, ergun_at_source_eps=ue)
             if c == "plug" and abs(r["T"] - 293.15) < 1.0:
                 cal[(r.material, r.d_p)] = calibration_from_sweep(s)
         n15 = sum(x <= 0.15 for x in errs)

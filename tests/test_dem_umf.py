@@ -84,3 +84,23 @@ def test_u_mf_plug_on_a_measured_geldart_b_row():
     assert 0.36 <= r.eps_mf <= 0.44
     assert r.u_mf == pytest.approx(u_mf_ergun(d.d_p, d.rho_p, d.rho_g, d.mu_g, r.eps_mf),
                                    rel=0.15)  # fmt: skip
+
+
+def test_packing_knobs_are_checked_and_a_size_spread_keeps_the_sauter_mean():
+    # consistency check (no published number): the log-normal sample of a size spread
+    # has the requested Sauter mean d_32 = sum d^3 / sum d^2 to rounding
+    import numpy as np
+
+    from fbunit.dem.scene import sample_sizes
+    from fbunit.dem.umf import column_scene, sauter_median
+
+    with pytest.raises(InputError, match="mu"):
+        column_scene(237e-6, 2650.0, 1.2, 1.8e-5, mu=-0.1)
+    with pytest.raises(InputError, match="sigma_g"):
+        column_scene(237e-6, 2650.0, 1.2, 1.8e-5, sigma_g=2.5)
+    sc, _ = column_scene(237e-6, 2650.0, 1.2, 1.8e-5, sigma_g=1.3, mu=0.6)
+    d = sample_sizes(sc.n_particles, sc.d_p, sc.sigma_g, sc.seed)
+    assert float((d**3).sum() / (d**2).sum()) == pytest.approx(237e-6, rel=1e-12)
+    assert sc.dt is None and sc.contact.mu == 0.6 and sc.contact.mu_wall == 0.0
+    assert sauter_median(1e-3, 1.0, 10, 0) == pytest.approx(1e-3, rel=1e-15)
+    assert np.all(d > 0)

@@ -60,6 +60,32 @@ def test_geldart_1973_rows_as_printed():
     assert (first["d_p"], first["rho_p"], first["u_mf"]) == (78e-6, 1180.0, 0.0052)
     assert (last["d_p"], last["rho_p"], last["u_mf"]) == (115e-6, 1500.0, 0.004)
     assert np.all(g["mu_g"] == 1.8e-5)
+    # the same table's U_MB (measured) and eps_MB (reported): Diakon 78 um U_MB 0.85 cm/s,
+    # eps_MB 0.542; spent catalyst 115 um U_MB 0.84 cm/s, eps_MB 0.610
+    assert (first["u_mb"], first["eps_mb"]) == (0.0085, 0.542)
+    assert (last["u_mb"], last["eps_mb"]) == (0.0084, 0.610)
+    assert np.all(g["u_mb"] >= g["u_mf"])  # U_MB >= U_0 in every printed row
+    assert g["u_mb"].notna().all() and ladder.load_umf_data().query(
+        "source == 'huang2023'")["u_mb"].isna().all()
+
+
+def test_voidage_at_umf_only_where_the_source_gives_it():
+    # Geldart (1973) Table 1: the Diakon cuts 210-250, 250-300 and 300-350 um bubble at
+    # U_mf (U_MB / U_0 = 2.51/2.44, 3.11/3.11, 4.11/4.11), so their eps_MB (0.442, 0.444,
+    # 0.444) is the voidage at U_mf; every other row (U_MB / U_0 >= 1.05, or no U_MB)
+    # gives none.
+    from fbunit.ladder.data import eps_mf_reported
+
+    d = ladder.load_umf_data()
+    e = eps_mf_reported(d)
+    given = d[e.notna()]
+    assert list(given["material"]) == ["diakon"] * 3
+    assert list(given["d_p"]) == [220e-6, 263e-6, 318e-6]
+    assert list(e[e.notna()]) == [0.442, 0.444, 0.444]
+    # a measured eps_mf column wins over the rule
+    d2 = d.copy()
+    d2.loc[d2.index[0], "eps_mf"] = 0.41
+    assert eps_mf_reported(d2).iloc[0] == 0.41
 
 
 def test_default_umf_method_mape_within_wen_yu_1966_stated_standard_deviation():

@@ -46,7 +46,7 @@ from ..errors import InputError
 from .field import GasField2D
 from .levels import COUPLINGS, GELDART_DEM, LEVELS, DemRows, dem_rows, level_of
 from .result import SweepResult
-from .scene import Scene, scene_from_design
+from .scene import Scene, sample_sizes, scene_from_design
 
 __all__ = [
     "u_mf",
@@ -78,6 +78,8 @@ def column_scene(
     slice_height: float = 1.0,
     periodic: bool = True,
     seed: int = 0,
+    mu: float = 0.3,
+    sigma_g: float = 1.0,
 ) -> tuple[Scene, float]:
     """The scene of :func:`u_mf` and :func:`fbunit.dem.mixing.dem_bed`, and the
     correlation's U_mf it starts from [m/s] (parameters as for :func:`u_mf`)."""
@@ -87,22 +89,44 @@ def column_scene(
     v.choice("coupling", coupling, COUPLINGS)
     v.in_range("aspect", aspect, 0.1, 10.0, "-")
     v.in_range("slice_height", slice_height, 0.5, 10.0, "-")
+    v.positive("mu", mu, "-", allow_zero=True)
+    v.in_range("sigma_g", sigma_g, 1.0, 2.0, "-")
     if int(n_particles) < 50:
         raise InputError(f"n_particles must be >= 50 [-]; got {n_particles!r}")
     return _scene(float(d_p), float(rho_p), float(rho_g), float(mu_g), coupling,
                   int(n_particles), seed, float(aspect), bool(wall_friction),
-                  float(slice_height), bool(periodic))  # fmt: skip
+                  float(slice_height), bool(periodic), float(mu), float(sigma_g))  # fmt: skip
+
+
+def sauter_median(d_32: float, sigma_g: float, n: int, seed: int) -> float:
+    """Median diameter [m] of :func:`fbunit.dem.scene.sample_sizes` whose sample has the
+    Sauter mean ``d_32`` [m] (sum d^3 / sum d^2 of the drawn sizes; ``sigma_g`` [-]).
+
+    The drag and Ergun's equation see the surface-volume mean, so a size spread is
+    compared with a monodisperse bed of the same ``d_32``.
+
+    >>> round(sauter_median(200e-6, 1.0, 100, 0) * 1e6, 6)
+    200.0
+    """
+    d = sample_sizes(n, 1.0, sigma_g, seed)
+    return float(d_32 * (d**2).sum() / (d**3).sum())
 
 
 def _scene(d_p, rho_p, rho_g, mu_g, coupling, n_particles, seed, aspect, wall_friction,
-           slice_height, periodic):  # fmt: skip
+           slice_height, periodic, mu=0.3, sigma_g=1.0):  # fmt: skip
     guess = float(u_mf_corr(d_p, rho_p, rho_g, mu_g))
     design = dict(d_p=d_p, rho_p=rho_p, rho_g=rho_g, mu_g=mu_g, u_mf=guess, eps_mf=0.42,
                   u0=guess)  # fmt: skip
     dim = 3 if coupling == "plug" else 2
     sc = scene_from_design(design, n_particles=n_particles, overlap=0.03,
                            v_impact=0.3 * math.sqrt(d_p / 1e-3),
-                           aspect=aspect if dim == 3 else 3.0, dim=dim, seed=seed)  # fmt: skip
+                           aspect=aspect if dim == 3 else 3.0, dim=dim, seed=seed,
+                           mu=mu)  # fmt: skip
+    if sigma_g > 1.0:
+        # a log-normal spread with the Sauter mean d_p; the scene's d_p is then its median
+        # (the time step is then set from the smallest particle when the scene is built)
+        sc = replace(sc, sigma_g=sigma_g, d_p=sauter_median(d_p, sigma_g, n_particles, seed),
+                     dt=None)
     if not wall_friction:
         sc.contact = replace(sc.contact, mu_wall=0.0)
     if dim == 3:
@@ -131,6 +155,8 @@ def u_mf_sweep(
     slice_height: float = 1.0,
     periodic: bool = True,
     seed: int = 0,
+    mu: float = 0.3,
+    sigma_g: float = 1.0,
 ) -> SweepResult:
     """The whole DEM sweep behind :func:`u_mf` (a :class:`SweepResult`, with its level).
 
@@ -139,7 +165,7 @@ def u_mf_sweep(
     sc, guess = column_scene(d_p, rho_p, rho_g, mu_g, coupling=coupling,
                              n_particles=n_particles, aspect=aspect,
                              wall_friction=wall_friction, slice_height=slice_height,
-                             periodic=periodic, seed=seed)  # fmt: skip
+                             periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g)  # fmt: skip
     tau = math.sqrt(float(d_p) / G)  # 0.01 s for 1 mm
     u = guess * np.asarray(U_POINTS)
     r = sc.run(u_values=u, t_settle=20.0 * tau, t_relax=5.0 * tau, t_avg=10.0 * tau)
@@ -161,6 +187,8 @@ def u_mf(
     slice_height: float = 1.0,
     periodic: bool = True,
     seed: int = 0,
+    mu: float = 0.3,
+    sigma_g: float = 1.0,
     full: bool = False,
 ) -> float | SweepResult:
     """Minimum fluidisation velocity from a DEM pressure-drop sweep [m/s].
@@ -190,6 +218,12 @@ def u_mf(
         Periodic side boundaries for the plug coupling (a bulk bed, no side walls) [-]
     seed : int
         Insertion seed [-]
+    mu : float
+        Particle-particle friction coefficient [-] (0.3 by default; higher friction packs
+        the bed looser)
+    sigma_g : float
+        Geometric standard deviation of a log-normal size spread, 1 to 2 [-] (1:
+        monodisperse); ``d_p`` is then the sample's Sauter mean
     full : bool
         Return the whole :class:`fbunit.dem.result.SweepResult` (with ``eps_mf``,
         ``coupling`` and ``level``) instead of U_mf
@@ -201,5 +235,5 @@ def u_mf(
     """
     r = u_mf_sweep(d_p, rho_p, rho_g, mu_g, coupling=coupling, n_particles=n_particles,
                    aspect=aspect, wall_friction=wall_friction, slice_height=slice_height,
-                   periodic=periodic, seed=seed)  # fmt: skip
+                   periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g)  # fmt: skip
     return r if full else float(r.u_mf)

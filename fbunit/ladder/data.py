@@ -25,6 +25,8 @@ __all__ = [
     "RZ_DATA_FILE",
     "BED_EXPANSION_FILE",
     "load_umf_data",
+    "eps_mf_reported",
+    "U_MB_AT_UMF",
     "load_rz_data",
     "load_bed_expansion_data",
 ]
@@ -37,6 +39,10 @@ DATA_FILE: Traversable = DATA_DIR / "umf_experimental.csv"
 RZ_DATA_FILE: Traversable = DATA_DIR / "rz_expansion.csv"
 #: Measured bubbling-bed heights.
 BED_EXPANSION_FILE: Traversable = DATA_DIR / "bed_expansion.csv"
+#: U_mb / U_mf up to which the bed at minimum bubbling is the bed at U_mf [-]: the
+#: powder bubbles as soon as it fluidises (Geldart B behaviour), so a voidage reported at
+#: U_mb is the voidage at U_mf (Geldart 1973, Table 1: H_mb/H_0 = 1.000-1.001 there).
+U_MB_AT_UMF = 1.05
 
 
 def _read_csv(path: str | os.PathLike[str] | Traversable | None, default: Traversable,
@@ -90,7 +96,9 @@ def load_umf_data(path: str | os.PathLike[str] | Traversable | None = None) -> A
     -------
     data : pandas.DataFrame
         One row per measurement, SI columns ``d_p, rho_p, phi_s, eps_mf, T, P, rho_g, mu_g,
-        u_mf`` plus ``source``, ``material``, ``fluid``, ``props_from`` [SI]
+        u_mf``, ``u_mb`` (minimum bubbling velocity) and ``eps_mb`` (voidage at U_mb, as
+        the source reports it), blank (NaN) where the source gives none, plus
+        ``source``, ``material``, ``fluid``, ``props_from`` [SI]
 
     Examples
     --------
@@ -108,9 +116,46 @@ def load_umf_data(path: str | os.PathLike[str] | Traversable | None = None) -> A
         "T": raw["T_K"].astype(float), "P": raw["P_Pa"].astype(float),
         "rho_g": raw["rho_g_kg_m3"].astype(float), "mu_g": raw["mu_g_Pa_s"].astype(float),
         "u_mf": raw["u_mf_m_s"].astype(float),
+        "u_mb": raw["u_mb_m_s"].astype(float) if "u_mb_m_s" in raw else math.nan,
+        "eps_mb": raw["eps_mb_reported"].astype(float) if "eps_mb_reported" in raw else math.nan,
     })
     df["props_from"] = _fill_props(df, "fluid", "rho_g", "mu_g")
     return df
+
+
+def eps_mf_reported(data: Any) -> Any:
+    """The voidage at U_mf each row's source gives, measured or reported [-].
+
+    ``eps_mf`` where the source gives it; else ``eps_mb`` where the powder bubbles at
+    U_mf (``u_mb <= U_MB_AT_UMF * u_mf``), since the bed at U_mb is then the bed at U_mf;
+    else NaN (the source gives no voidage at U_mf).
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        From :func:`load_umf_data` (``eps_mf``, ``u_mf`` [m/s], ``u_mb`` [m/s], ``eps_mb``) [-]
+
+    Returns
+    -------
+    pandas.Series
+        Voidage at U_mf per row, NaN where none is given [-]
+
+    Examples
+    --------
+    Geldart (1973), Table 1: Diakon 250-300 um bubbles at U_mf (U_MB = U_0 = 3.11 cm/s)
+    with eps_MB = 0.444; the 150-180 um cut does not (U_MB / U_0 = 1.12):
+
+    >>> d = load_umf_data()
+    >>> e = eps_mf_reported(d)
+    >>> diakon = d.material == "diakon"
+    >>> float(e[diakon & (d.d_p == 263e-6)].iloc[0]), bool(e[diakon & (d.d_p == 155e-6)].isna().all())
+    (0.444, True)
+    """  # noqa: E501
+    out = data["eps_mf"].astype(float).copy()
+    if "eps_mb" in data and "u_mb" in data:
+        at_umf = (data["u_mb"] <= U_MB_AT_UMF * data["u_mf"]) & out.isna()
+        out[at_umf] = data.loc[at_umf, "eps_mb"]
+    return out
 
 
 def load_rz_data(path: str | os.PathLike[str] | Traversable | None = None) -> Any:

@@ -134,17 +134,30 @@ def dem_rung(coupling: str, data: Any, inputs: list[dict[str, Any]],
         row["n"] = len(idx)
         within = int(np.sum(np.abs(p / m - 1.0) <= 0.15))
         eps = np.array([float(sweeps[i].eps_mf) for i in idx])
-        eps_meas = [inputs[pos[i]]["eps_mf"] for i in idx]
+        rep = _reported_eps(data)
+        eps_meas = [inputs[pos[i]]["eps_mf"] if inputs[pos[i]]["eps_mf"] is not None
+                    else rep.get(i) for i in idx]  # fmt: skip
         have = [k for k, e in enumerate(eps_meas) if e is not None]
         eps_note = (f"eps_mf,DEM {eps.min():.3f}-{eps.max():.3f} (mean {eps.mean():.3f})")
         if have:
             diff = np.array([eps[k] - float(eps_meas[k]) for k in have])  # type: ignore[arg-type]
-            eps_note += f", DEM - measured {diff.mean():+.3f} on {len(have)} rows"
+            eps_note += (f", DEM - source's eps_mf {diff.mean():+.3f} on {len(have)} rows "
+                         f"(the source gives eps_mf for {len(have)} of {len(idx)})")
         else:
             eps_note += "; measured eps_mf not given by these sources"
         note.insert(1, f"{within} of {len(idx)} within 15 % of measured; {eps_note}")
     row["note"] = "; ".join(note)
     return row, sweeps
+
+
+def _reported_eps(data: Any) -> dict[Any, float]:
+    """Row label -> the voidage at U_mf its source gives (:func:`eps_mf_reported`)."""
+    from .data import eps_mf_reported
+
+    if not {"eps_mf", "u_mf", "u_mb", "eps_mb"} <= set(data.columns):
+        return {}
+    e = eps_mf_reported(data)
+    return {i: float(x) for i, x in e.items() if not math.isnan(x)}
 
 
 def reference_rows(data: Any, use: Iterable[Any]) -> dict[Any, list[Any]]:
