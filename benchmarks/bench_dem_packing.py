@@ -1,20 +1,24 @@
-"""Packing protocols of the DEM U_mf sweep against the measured rows: what eps_mf buys.
+"""Packing protocols of the DEM U_mf sweep against the measured B rows: what eps_mf buys.
 
-    nice -n 10 python benchmarks/bench_dem_packing.py --json packing.json   # ~15 min, 2 cores
+    nice -n 10 python benchmarks/bench_dem_packing.py --json packing.json   # ~10 min, 2 cores
 
 The DEM's U_mf follows Ergun's equation at the voidage its bed reaches (its drag is
 Ergun's at the local voidage), so the protocol that sets eps_mf sets U_mf.  This runs
-:func:`fbunit.dem.u_mf` (Level 2, plug coupling) on two measured B rows with protocols
-that loosen the bed (higher friction) or densify it (a log-normal size spread of the same
-Sauter mean), and prints for each: eps_mf,DEM, U_mf,DEM against the measured U_mf,
-Ergun at eps_mf,DEM (how closely the DEM follows it), and, where the source reports the
-voidage at U_mf, that voidage and Ergun at it.
+:func:`fbunit.dem.u_mf` (Level 2, plug coupling) on every measured row a DEM can
+represent (Geldart B and D, :func:`fbunit.dem.levels.dem_rows`) with the packing
+protocols of :data:`fbunit.dem.umf.PACKINGS` (``defluidised``: the decreasing branch of
+a bed fluidised without bubbles; ``poured``: the increasing branch of a bed settled
+with friction), two frictions and a size spread, and prints for each row: eps_mf,DEM,
+U_mf,DEM against the measured U_mf, Ergun at eps_mf,DEM (how closely the DEM follows
+it), the voidage at which Ergun's equation gives the measured U_mf, and where the
+source reports the voidage at U_mf, that voidage and Ergun at it.  A summary per
+protocol gives the mean and largest error and the rows within 15 %.
 
-Rows: Huang et al. (2023) silica sand, 237 um, air at 20 degC (no eps_mf, size
-distribution or sphericity in the text found); Geldart (1973) Table 1 Diakon 250-300 um
-(spherical, a narrow sieve cut; U_MB = U_0, so the reported eps_MB = 0.444 is the
-voidage at U_mf).  The protocols are not fitted to these rows: mu = 0.3 is the default,
-0.6 and 1.0 bracket the friction of rough particles, sigma_g = 1.3 a natural sand's spread.
+Rows: Huang et al. (2023) silica sand, 237 um, air at 20-600 degC (no eps_mf, size
+distribution or sphericity in the text found); Geldart (1973) Table 1 Diakon 220, 263
+and 318 um (spherical; U_MB within 5 % of U_0, so the reported eps_MB is the voidage at
+U_mf).  The protocols are not fitted to these rows: mu = 0.3 is the default, 1.0 the
+friction of rough particles, sigma_g = 1.3 a natural sand's spread.
 """
 
 from __future__ import annotations
@@ -24,26 +28,31 @@ import json
 import time
 import warnings
 
+import numpy as np
+from scipy.optimize import brentq
+
 from fbunit.correlations.umf import u_mf_ergun
-from fbunit.dem import u_mf
+from fbunit.dem import dem_rows, u_mf
 from fbunit.errors import OutOfRangeWarning
 from fbunit.ladder import load_umf_data
 from fbunit.ladder.data import eps_mf_reported
 
-#: (label, keyword arguments of fbunit.dem.u_mf)
+#: (label, keyword arguments of fbunit.dem.u_mf, the materials it runs on or None: all)
+#: The size spread runs on the sand only (the Diakon rows are narrow sieve cuts).
 PROTOCOLS = (
-    ("mu 0.3 (default)", {}),
-    ("mu 0.6", {"mu": 0.6}),
-    ("mu 1.0", {"mu": 1.0}),
-    ("sigma_g 1.3, mu 0.3", {"sigma_g": 1.3}),
+    ("defluidised mu 0.3", {}, None),
+    ("defluidised mu 1.0", {"mu": 1.0}, None),
+    ("defluidised sg 1.3", {"sigma_g": 1.3}, ("silica sand",)),
+    ("poured mu 0.3", {"packing": "poured"}, None),
+    ("poured mu 1.0", {"packing": "poured", "mu": 1.0}, None),
 )
 
 
-def _rows(data):
-    """Labels of the two rows: Huang's sand at 20 degC and Geldart's Diakon 263 um."""
-    sand = data[(data.source == "huang2023") & ((data["T"] - 293.15).abs() < 1.0)].index[0]
-    diakon = data[(data.material == "diakon") & ((data.d_p - 263e-6).abs() < 1e-7)].index[0]
-    return [sand, diakon]
+def _eps_for(r) -> float:
+    """The voidage at which Ergun's equation (phi_s = 1) gives the measured U_mf [-]."""
+    def f(e):
+        return float(u_mf_ergun(r.d_p, r.rho_p, r.rho_g, r.mu_g, e)) - r.u_mf
+    return float(brentq(f, 0.2, 0.7))
 
 
 def main() -> None:
@@ -57,17 +66,27 @@ def main() -> None:
     protocols = PROTOCOLS[:1] if a.quick else PROTOCOLS
     out: dict = {}
     print(f"{'row':>3s} {'material':12s} {'protocol':20s} {'eps_DEM':>7s} {'U_DEM':>7s} "
-          f"{'meas':>7s} {'err':>7s} {'Ergun@eps_DEM':>13s} {'DEM/Ergun':>9s} {'s':>6s}")
-    for i in _rows(data):
+          f"{'meas':>7s} {'err':>7s} {'Ergun@eps_DEM':>13s} {'DEM/Ergun':>9s} "
+          f"{'overlap':>7s} {'s':>6s}")
+    errs: dict = {name: [] for name, _, _ in protocols}
+    for i in dem_rows(data).use:
         r = data.loc[i]
-        for name, kw in protocols:
+        need = _eps_for(r)
+        print(f"{i:3d} {r.material:12s} {r.d_p * 1e6:.0f} um, {r['T'] - 273.15:.0f} degC: "
+              f"Ergun meets the measured U_mf at eps {need:.3f}")
+        out[f"{i}:ergun_eps"] = need
+        for name, kw, only in protocols:
+            if only is not None and r.material not in only:
+                continue
             t0 = time.perf_counter()
             s = u_mf(r.d_p, r.rho_p, r.rho_g, r.mu_g, full=True, **kw)
             dt = time.perf_counter() - t0
             erg = float(u_mf_ergun(r.d_p, r.rho_p, r.rho_g, r.mu_g, s.eps_mf))
             err = s.u_mf / r.u_mf - 1.0
+            errs[name].append(err)
             print(f"{i:3d} {r.material:12s} {name:20s} {s.eps_mf:7.3f} {s.u_mf:7.4f} "
-                  f"{r.u_mf:7.4f} {err:+7.1%} {erg:13.4f} {s.u_mf / erg:9.3f} {dt:6.1f}")
+                  f"{r.u_mf:7.4f} {err:+7.1%} {erg:13.4f} {s.u_mf / erg:9.3f} "
+                  f"{s.max_overlap:7.1%} {dt:6.1f}")
             out[f"{i}:{name}"] = {"row": int(i), "material": r.material, "protocol": kw,
                                   "eps_mf_dem": s.eps_mf, "u_mf_dem": s.u_mf,
                                   "u_mf_measured": r.u_mf, "ergun_at_eps_dem": erg,
@@ -78,6 +97,12 @@ def main() -> None:
             print(f"    reported eps_mf {e:.3f}: Ergun there {erg:.4f} m/s "
                   f"({erg / r.u_mf - 1:+.1%} of the measured U_mf)")
             out[f"{i}:reported"] = {"eps_mf_reported": e, "ergun_at_reported": erg}
+    print(f"\n{'protocol':20s} {'mean|err|':>9s} {'max|err|':>9s} {'within 15 %':>11s}")
+    for name, e in errs.items():
+        e = np.abs(np.asarray(e))
+        print(f"{name:20s} {e.mean():9.1%} {e.max():9.1%} {int((e <= 0.15).sum()):5d} of {e.size}")
+        out[f"summary:{name}"] = {"mean_abs": e.mean(), "max_abs": e.max(),
+                                  "within_15": int((e <= 0.15).sum()), "n": int(e.size)}
     if a.json:
         with open(a.json, "w") as f:
             json.dump(out, f, indent=2, default=float)

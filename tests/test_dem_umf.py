@@ -104,3 +104,32 @@ def test_packing_knobs_are_checked_and_a_size_spread_keeps_the_sauter_mean():
     assert sc.dt is None and sc.contact.mu == 0.6 and sc.contact.mu_wall == 0.0
     assert sauter_median(1e-3, 1.0, 10, 0) == pytest.approx(1e-3, rel=1e-15)
     assert np.all(d > 0)
+
+
+def test_packing_protocol_and_branch_are_checked():
+    from fbunit.dem.umf import PACKINGS, column_scene, u_mf
+
+    assert set(PACKINGS) == {"defluidised", "poured"}
+    with pytest.raises(InputError, match="packing"):
+        u_mf(263e-6, 1180.0, 1.2, 1.8e-5, packing="tapped")
+    sc, _ = column_scene(263e-6, 1180.0, 1.2, 1.8e-5)
+    with pytest.raises(InputError, match="branch"):
+        sc.run(u_values=[0.01, 0.02], branch="sideways")
+
+
+@pytest.mark.slow
+def test_poured_bed_packs_as_poured_spheres_do():
+    # a bed settled with friction (mu = 0.3) is a loose random packing: Scott (1960,
+    # Nature 188, 908) measured eps = 0.40 for spheres poured into a container, and
+    # random loose packing ends at eps = 0.445 (Onoda & Liniger 1990); the DEM's U_mf
+    # on the increasing branch is then Ergun's (1952) at that eps within 15 % (the
+    # issue-5 criterion).  Diakon 263 um (Geldart 1973, row 10).
+    from fbunit.correlations.umf import u_mf_ergun
+    from fbunit.dem import u_mf
+
+    d = ladder.load_umf_data().loc[10]
+    r = u_mf(d.d_p, d.rho_p, d.rho_g, d.mu_g, packing="poured", full=True)
+    assert r.packing == "poured"
+    assert 0.39 <= r.eps_mf <= 0.445
+    assert r.u_mf == pytest.approx(u_mf_ergun(d.d_p, d.rho_p, d.rho_g, d.mu_g, r.eps_mf),
+                                   rel=0.15)  # fmt: skip

@@ -105,6 +105,7 @@ class SweepResult:
     coupling: str = ""
     level: str = ""
     n_particles: int = 0
+    packing: str = ""
 
     @property
     def expansion(self) -> np.ndarray:

@@ -2,7 +2,7 @@
 
 :func:`run_sweep` settles a :class:`~fbunit.dem.scene.Scene`, raises the superficial
 velocity step by step and lowers it again, and reads ``U_mf`` and ``eps_mf`` from the
-decreasing branch (:func:`fbunit.dem.result.u_mf_from_curve`).
+decreasing branch (:func:`fbunit.dem.result.u_mf_from_curve`), or from the increasing one.
 """
 
 from __future__ import annotations
@@ -39,6 +39,7 @@ def run_sweep(
     t_relax: float = 0.1,
     t_avg: float = 0.1,
     settle_frictionless: bool = True,
+    branch: str = "down",
     snapshot_dir: str | Path | None = None,
     picture: str | Path | None = None,
     progress=None,
@@ -56,6 +57,10 @@ def run_sweep(
     settle_frictionless : bool
         Settle with friction off, which packs the bed densely like a tapped bed; the
         looser bed left after defluidisation then shows the hysteresis of Fig. 7.3
+    branch : str
+        Where ``U_mf`` and ``eps_mf`` are read: ``down``, the decreasing branch (the
+        chapter's recommendation), or ``up``, the increasing branch (the bed as it was
+        settled: with ``settle_frictionless=False`` a bed poured with friction)
     snapshot_dir : path or None
         Where to write ``snap_<k>.npz`` (positions, velocities, U) after each velocity
     picture : path or None
@@ -65,6 +70,8 @@ def run_sweep(
     """
     if scene.gas is None:
         raise InputError("scene has no gas model; give gas=GasModel(...)")
+    if branch not in ("up", "down"):
+        raise InputError(f"branch must be 'up' or 'down' [-]; got {branch!r}")
     t0 = time.perf_counter()
     sim = scene.build()
     u_des = scene.notes.get("design", {}).get("u_mf")
@@ -83,25 +90,27 @@ def run_sweep(
     rows = {"up": [], "down": []}
     seq = [("up", u) for u in u_values] + [("down", u) for u in u_values[::-1]]
     pic = None
-    for k, (branch, u) in enumerate(seq):
+    for k, (way, u) in enumerate(seq):
         sim.set_u0(u)
         dp, e, h = _measure(sim, t_relax, t_avg)
-        rows[branch].append((u, dp, e, h))
+        rows[way].append((u, dp, e, h))
         if snapshot_dir is not None:
             p = Path(snapshot_dir) / f"snap_{k:03d}.npz"
             p.parent.mkdir(parents=True, exist_ok=True)
             np.savez_compressed(p, pos=sim.pos, vel=sim.vel, d_p=sim.d_p, u0=u, t=sim.t)
             snaps.append(str(p))
-        if picture is not None and branch == "up" and u == u_values.max():
+        if picture is not None and way == "up" and u == u_values.max():
             pic = voidage_picture(sim, picture, title=f"U = {u:.3g} m/s")
         if progress is not None:
             progress(k, len(seq), u, dp)
     up = np.array(rows["up"])
     down = np.array(rows["down"])
     w = sim.bed_weight()
-    u_mf = u_mf_from_curve(down[:, 0], down[:, 1], w)
-    below = down[(down[:, 0] <= u_mf) & (down[:, 1] < 0.85 * w)]
-    eps_mf = float(below[np.argmax(below[:, 0]), 2]) if below.size else float(down[-1, 2])
+    read = down if branch == "down" else up
+    u_mf = u_mf_from_curve(read[:, 0], read[:, 1], w)
+    below = read[(read[:, 0] <= u_mf) & (read[:, 1] < 0.85 * w)]
+    eps_mf = (float(below[np.argmax(below[:, 0]), 2]) if below.size
+              else float(read[np.argmin(read[:, 0]), 2]))  # fmt: skip
     return SweepResult(
         u_up=up[:, 0], dp_up=up[:, 1], eps_up=up[:, 2], h_up=up[:, 3],
         u_down=down[:, 0], dp_down=down[:, 1], eps_down=down[:, 2], h_down=down[:, 3],

@@ -2,8 +2,9 @@
 
 :func:`u_mf` builds a small scene, settles it, sweeps the superficial velocity up and
 down through the correlation's U_mf and returns the DEM's U_mf from the decreasing
-branch (:func:`fbunit.dem.sweep.run_sweep`).  ``coupling`` picks the gas and with it the
-ladder level (:data:`LEVELS`): ``plug``, the slice model in a 3-D square column, is
+branch, or with ``packing="poured"`` the increasing one
+(:func:`fbunit.dem.sweep.run_sweep`).  ``coupling`` picks the gas and with it the ladder
+level (:data:`LEVELS`): ``plug``, the slice model in a 3-D square column, is
 Level 2; ``2d``, the two-dimensional gas field over a monolayer of spheres, Level 3.
 
 Column and packing.  The bed's voidage sets the DEM's U_mf (the drag is Ergun's at the
@@ -15,11 +16,20 @@ diameters across with a settled bed 1.5 times as deep (about 11 layers) on a smo
 distributor, and gas slices one diameter high (slices of three diameters over a bed of a
 few layers put a third of the particles in the half-empty top slice, whose dilute
 voidage halves their drag).  The velocity steps down through U_mf by 0.15 of the
-correlation's U_mf, so the bed defluidises gradually.  The eps_mf reached, 0.37-0.38
-for 0.26-1 mm spheres (``SweepResult.eps_mf``; ``benchmarks/bench_ladder_dem.py``
-prints it), is that of monodisperse frictional spheres (mu = 0.3) without rolling
-resistance or cohesion, between random close (0.36) and random loose (0.44) packing and
-below the 0.40-0.42 typical of glass beads in the lab.
+correlation's U_mf, so the bed defluidises gradually.
+
+Packing (:data:`PACKINGS`).  The default, ``defluidised``, reads U_mf on the decreasing
+branch as the chapter recommends; the bed it reads, 0.37-0.38 for 0.2-1 mm spheres
+(``SweepResult.eps_mf``), is that dense whatever the friction (0.370 at mu = 0.3, 0.372
+at mu = 1 for 237 um sand): the slice gas model fluidises the bed homogeneously, without
+bubbles, and as the velocity steps down the drag carries the weight while the bed
+contracts, so no contact carries enough load for friction to lock a loose packing.  A
+lab bed collapses from bubbling to its emulsion's voidage, 0.40-0.45.  ``poured``
+settles the bed under gravity with the particles' friction (0.41 at mu = 0.3, 0.42 at
+mu = 1, like a bed poured into a lab column) and reads U_mf on
+the increasing branch.  ``benchmarks/bench_dem_packing.py`` runs both on the measured
+B rows: neither meets them all within 15 %, because Ergun's equation at one voidage
+does not (the rows' own voidage, where reported, gives U_mf 30-61 % high).
 
 What a DEM can represent.  A cohesionless soft-sphere DEM has no interparticle forces,
 so it cannot show the homogeneous expansion of Geldart A powders, whose U_mf it
@@ -43,6 +53,7 @@ from .. import _validate as v
 from ..constants import G
 from ..correlations.umf import u_mf as u_mf_corr
 from ..errors import InputError
+from .contact import stiffness_for_overlap
 from .field import GasField2D
 from .levels import COUPLINGS, GELDART_DEM, LEVELS, DemRows, dem_rows, level_of
 from .result import SweepResult
@@ -56,6 +67,7 @@ __all__ = [
     "LEVELS",
     "level_of",
     "GELDART_DEM",
+    "PACKINGS",
     "DemRows",
     "dem_rows",
 ]
@@ -63,6 +75,21 @@ __all__ = [
 #: Velocities of the sweep, in units of the correlation's U_mf (Wen & Yu) [-]: the
 #: packed branch, then steps of 0.15 through U_mf so the bed defluidises gradually.
 U_POINTS = (0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2, 1.35, 1.6)
+
+#: Softening of the spring: overlap [-] of a diameter at the impact speed of settling.
+OVERLAP = 0.03
+
+#: Packing protocols of the sweep: how the bed is settled and which branch gives U_mf.
+#: ``defluidised``: settled without friction, fluidised, and read on the decreasing
+#: branch (the chapter's recommendation; the bed collapses to eps 0.37-0.38 whatever the
+#: friction, since the drag carries the weight as it contracts and leaves friction
+#: nothing to lock); ``poured``: settled under gravity with the particles' friction
+#: (eps 0.41 at mu = 0.3, 0.42 at mu = 1, like a bed poured into a lab column) and read
+#: on the increasing branch.
+PACKINGS = {
+    "defluidised": {"settle_frictionless": True, "branch": "down"},
+    "poured": {"settle_frictionless": False, "branch": "up"},
+}
 
 
 def column_scene(
@@ -118,15 +145,24 @@ def _scene(d_p, rho_p, rho_g, mu_g, coupling, n_particles, seed, aspect, wall_fr
     design = dict(d_p=d_p, rho_p=rho_p, rho_g=rho_g, mu_g=mu_g, u_mf=guess, eps_mf=0.42,
                   u0=guess)  # fmt: skip
     dim = 3 if coupling == "plug" else 2
-    sc = scene_from_design(design, n_particles=n_particles, overlap=0.03,
-                           v_impact=0.3 * math.sqrt(d_p / 1e-3),
+    v_impact = 0.3 * math.sqrt(d_p / 1e-3)
+    sc = scene_from_design(design, n_particles=n_particles, overlap=OVERLAP,
+                           v_impact=v_impact,
                            aspect=aspect if dim == 3 else 3.0, dim=dim, seed=seed,
                            mu=mu)  # fmt: skip
     if sigma_g > 1.0:
         # a log-normal spread with the Sauter mean d_p; the scene's d_p is then its median
         # (the time step is then set from the smallest particle when the scene is built)
-        sc = replace(sc, sigma_g=sigma_g, d_p=sauter_median(d_p, sigma_g, n_particles, seed),
-                     dt=None)
+        d50 = sauter_median(d_p, sigma_g, n_particles, seed)
+        d_max = float(sample_sizes(n_particles, d50, sigma_g, seed).max())
+        # the insertion lattice's pitch is the largest diameter: a taller box holds it,
+        # and its particles fall from up to `tall` times as high; the spring then stops the
+        # largest particle at that speed within OVERLAP of the median diameter
+        tall = (d_max / d_p) ** 3
+        kn = stiffness_for_overlap(rho_p * math.pi / 12.0 * d_max**3,
+                                   v_impact * math.sqrt(tall), OVERLAP * d50)  # fmt: skip
+        sc = replace(sc, sigma_g=sigma_g, d_p=d50, dt=None, height=sc.height * tall,
+                     contact=replace(sc.contact, kn=kn))  # fmt: skip
     if not wall_friction:
         sc.contact = replace(sc.contact, mu_wall=0.0)
     if dim == 3:
@@ -157,18 +193,22 @@ def u_mf_sweep(
     seed: int = 0,
     mu: float = 0.3,
     sigma_g: float = 1.0,
+    packing: str = "defluidised",
 ) -> SweepResult:
     """The whole DEM sweep behind :func:`u_mf` (a :class:`SweepResult`, with its level).
 
     Parameters are those of :func:`u_mf`.
     """
+    v.choice("packing", packing, tuple(PACKINGS))
     sc, guess = column_scene(d_p, rho_p, rho_g, mu_g, coupling=coupling,
                              n_particles=n_particles, aspect=aspect,
                              wall_friction=wall_friction, slice_height=slice_height,
                              periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g)  # fmt: skip
     tau = math.sqrt(float(d_p) / G)  # 0.01 s for 1 mm
     u = guess * np.asarray(U_POINTS)
-    r = sc.run(u_values=u, t_settle=20.0 * tau, t_relax=5.0 * tau, t_avg=10.0 * tau)
+    r = sc.run(u_values=u, t_settle=20.0 * tau, t_relax=5.0 * tau, t_avg=10.0 * tau,
+               **PACKINGS[packing])  # fmt: skip
+    r.packing = packing
     r.coupling = coupling
     r.level = LEVELS[coupling]
     return r
@@ -189,6 +229,7 @@ def u_mf(
     seed: int = 0,
     mu: float = 0.3,
     sigma_g: float = 1.0,
+    packing: str = "defluidised",
     full: bool = False,
 ) -> float | SweepResult:
     """Minimum fluidisation velocity from a DEM pressure-drop sweep [m/s].
@@ -224,6 +265,10 @@ def u_mf(
     sigma_g : float
         Geometric standard deviation of a log-normal size spread, 1 to 2 [-] (1:
         monodisperse); ``d_p`` is then the sample's Sauter mean
+    packing : str
+        ``defluidised`` (settled, fluidised, U_mf read on the decreasing branch) or
+        ``poured`` (settled with friction, read on the increasing branch); see
+        :data:`PACKINGS`
     full : bool
         Return the whole :class:`fbunit.dem.result.SweepResult` (with ``eps_mf``,
         ``coupling`` and ``level``) instead of U_mf
@@ -235,5 +280,6 @@ def u_mf(
     """
     r = u_mf_sweep(d_p, rho_p, rho_g, mu_g, coupling=coupling, n_particles=n_particles,
                    aspect=aspect, wall_friction=wall_friction, slice_height=slice_height,
-                   periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g)  # fmt: skip
+                   periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g,
+                   packing=packing)  # fmt: skip
     return r if full else float(r.u_mf)
