@@ -10,8 +10,9 @@ protocols of :data:`fbunit.dem.umf.PACKINGS` (``defluidised``: the decreasing br
 a bed fluidised without bubbles; ``poured``: the increasing branch of a bed settled
 with friction), two frictions and a size spread, and prints for each row: eps_mf,DEM,
 U_mf,DEM against the measured U_mf, Ergun at eps_mf,DEM (how closely the DEM follows
-it), the voidage at which Ergun's equation gives the measured U_mf, and where the
-source reports the voidage at U_mf, that voidage and Ergun at it.  A summary per
+it; a sweep that never fluidised says so), the voidage at which Ergun's equation gives
+the measured U_mf, and where the source reports the voidage at U_mf, that voidage and
+Ergun at it.  A summary per
 protocol gives the mean and largest error and the rows within 15 %.
 
 Rows: Huang et al. (2023) silica sand, 237 um, air at 20-600 degC (no eps_mf, size
@@ -87,10 +88,13 @@ def main() -> None:
             print(f"{i:3d} {r.material:12s} {name:20s} {s.eps_mf:7.3f} {s.u_mf:7.4f} "
                   f"{r.u_mf:7.4f} {err:+7.1%} {erg:13.4f} {s.u_mf / erg:9.3f} "
                   f"{s.max_overlap:7.1%} {dt:6.1f}")
+            if not s.fluidised:
+                print(f"    {s.note}")
             out[f"{i}:{name}"] = {"row": int(i), "material": r.material, "protocol": kw,
                                   "eps_mf_dem": s.eps_mf, "u_mf_dem": s.u_mf,
                                   "u_mf_measured": r.u_mf, "ergun_at_eps_dem": erg,
-                                  "max_overlap": s.max_overlap, "s": dt}  # fmt: skip
+                                  "max_overlap": s.max_overlap, "fluidised": s.fluidised,
+                                  "note": s.note, "s": dt}  # fmt: skip
         e = eps_rep.loc[i]
         if e == e:  # reported
             erg = float(u_mf_ergun(r.d_p, r.rho_p, r.rho_g, r.mu_g, e))

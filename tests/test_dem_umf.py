@@ -133,3 +133,24 @@ def test_poured_bed_packs_as_poured_spheres_do():
     assert 0.39 <= r.eps_mf <= 0.445
     assert r.u_mf == pytest.approx(u_mf_ergun(d.d_p, d.rho_p, d.rho_g, d.mu_g, r.eps_mf),
                                    rel=0.15)  # fmt: skip
+
+
+def test_a_sweep_that_never_fluidises_says_so_and_gives_no_calibration():
+    # the velocities stay below U_mf: dP never reaches the bed weight, so the U_mf read
+    # off the packed line is an extrapolation, flagged and refused as a calibration
+    import math
+
+    import numpy as np
+
+    from fbunit.dem.calibration import calibration_from_sweep
+    from fbunit.dem.umf import column_scene
+    from fbunit.errors import OutOfRangeWarning
+
+    sc, guess = column_scene(1e-3, 2500.0, 1.2, 1.8e-5, n_particles=100)
+    tau = math.sqrt(1e-3 / 9.81)
+    with pytest.warns(OutOfRangeWarning, match="never fluidised"):
+        r = sc.run(u_values=guess * np.array([0.2, 0.4, 0.6]), t_settle=10 * tau,
+                   t_relax=2 * tau, t_avg=2 * tau)  # fmt: skip
+    assert not r.fluidised and "extrapolated" in r.note
+    with pytest.raises(InputError, match="never fluidised"):
+        calibration_from_sweep(r)

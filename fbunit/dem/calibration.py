@@ -188,6 +188,8 @@ def calibration_from_sweep(result: Any) -> Calibration:
     x = result.inputs
     if not x:
         raise InputError("the result carries no design inputs; build the scene from a design")
+    if not getattr(result, "fluidised", True):
+        raise InputError(f"no calibration from this sweep: {result.note}")
     src = "fbunit.dem sweep"
     if getattr(result, "coupling", ""):
         src += f", coupling={result.coupling} (level {result.level})"

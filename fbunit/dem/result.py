@@ -25,7 +25,12 @@ import numpy as np
 from .. import _validate as v
 from ..errors import ConvergenceError, InputError
 
+#: Share of the bed weight [-] the frictional pressure drop must reach on the branch read
+#: for the bed to count as fluidised there (the plateau fluctuates by 2-3 %).
+FLUIDISED_SHARE = 0.95
+
 __all__ = [
+    "FLUIDISED_SHARE",
     "SweepResult",
     "bed_state",
     "u_mf_from_curve",
@@ -106,6 +111,10 @@ class SweepResult:
     level: str = ""
     n_particles: int = 0
     packing: str = ""
+    #: the branch U_mf was read on reached the bed weight (its largest dP at least
+    #: FLUIDISED_SHARE of it); when False, ``note`` says why U_mf is an extrapolation
+    fluidised: bool = True
+    note: str = ""
 
     @property
     def expansion(self) -> np.ndarray:

@@ -8,14 +8,15 @@ decreasing branch (:func:`fbunit.dem.result.u_mf_from_curve`), or from the incre
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import InputError
-from .result import SweepResult, bed_state, u_mf_from_curve, voidage_picture
+from ..errors import InputError, OutOfRangeWarning
+from .result import FLUIDISED_SHARE, SweepResult, bed_state, u_mf_from_curve, voidage_picture
 
 if TYPE_CHECKING:
     from .scene import Scene
@@ -111,10 +112,18 @@ def run_sweep(
     below = read[(read[:, 0] <= u_mf) & (read[:, 1] < 0.85 * w)]
     eps_mf = (float(below[np.argmax(below[:, 0]), 2]) if below.size
               else float(read[np.argmin(read[:, 0]), 2]))  # fmt: skip
+    top = float(read[:, 1].max() / w)
+    fluidised = top >= FLUIDISED_SHARE
+    note = ""
+    if not fluidised:
+        note = (f"the bed never fluidised on the {branch} branch: dP reached {top:.2f} of "
+                f"the bed weight at most (U up to {float(u_values.max()):.3g} m/s), so U_mf "
+                "is the packed line extrapolated to the weight; raise the velocities")  # fmt: skip
+        warnings.warn(note, OutOfRangeWarning, stacklevel=2)
     return SweepResult(
         u_up=up[:, 0], dp_up=up[:, 1], eps_up=up[:, 2], h_up=up[:, 3],
         u_down=down[:, 0], dp_down=down[:, 1], eps_down=down[:, 2], h_down=down[:, 3],
         weight=w, u_mf=u_mf, eps_mf=eps_mf, inputs=dict(scene.notes.get("design", {})),
         snapshots=snaps, picture=pic, wall_time=time.perf_counter() - t0, steps=sim.steps,
-        max_overlap=sim.max_overlap, n_particles=sim.n,
+        max_overlap=sim.max_overlap, n_particles=sim.n, fluidised=fluidised, note=note,
     )  # fmt: skip

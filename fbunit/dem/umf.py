@@ -52,7 +52,7 @@ import numpy as np
 from .. import _validate as v
 from ..constants import G
 from ..correlations.umf import u_mf as u_mf_corr
-from ..errors import InputError
+from ..errors import ConvergenceError, InputError
 from .contact import stiffness_for_overlap
 from .field import GasField2D
 from .levels import COUPLINGS, GELDART_DEM, LEVELS, DemRows, dem_rows, level_of
@@ -277,9 +277,19 @@ def u_mf(
     -------
     float or SweepResult
         DEM U_mf [m/s] (the decreasing branch meets the bed-weight plateau)
+
+    Raises
+    ------
+    ConvergenceError
+        Without ``full``, when the bed never fluidised on the branch read (its pressure
+        drop stayed below :data:`~fbunit.dem.result.FLUIDISED_SHARE` of its weight): U_mf
+        would be an extrapolation.  With ``full`` the result says so (``fluidised``,
+        ``note``) and an :class:`~fbunit.errors.OutOfRangeWarning` is issued.
     """
     r = u_mf_sweep(d_p, rho_p, rho_g, mu_g, coupling=coupling, n_particles=n_particles,
                    aspect=aspect, wall_friction=wall_friction, slice_height=slice_height,
                    periodic=periodic, seed=seed, mu=mu, sigma_g=sigma_g,
                    packing=packing)  # fmt: skip
+    if not full and not r.fluidised:
+        raise ConvergenceError(f"no DEM U_mf: {r.note} (full=True returns the sweep)")
     return r if full else float(r.u_mf)
