@@ -1,6 +1,7 @@
 """Packing protocols of the DEM U_mf sweep against the measured B rows: what eps_mf buys.
 
-    nice -n 10 python benchmarks/bench_dem_packing.py --json packing.json   # ~10 min, 2 cores
+    nice -n 10 python benchmarks/bench_dem_packing.py --json packing.json   # ~25 min, 2 cores
+    python benchmarks/bench_dem_packing.py --settled     # beds settled without gas, ~1 min
 
 The DEM's U_mf follows Ergun's equation at the voidage its bed reaches (its drag is
 Ergun's at the local voidage), so the protocol that sets eps_mf sets U_mf.  This runs
@@ -49,6 +50,39 @@ PROTOCOLS = (
 )
 
 
+def _middle_voidage(sim, h: float) -> float:
+    """Voidage of the middle half of a settled bed of height ``h`` [-] (exact sphere-slab
+    volumes), away from the looser layers at the distributor and the surface."""
+    z1, z2 = 0.25 * h, 0.75 * h
+    r = sim.rad
+    zc = sim.pos[2] - sim.lo[2]
+
+    def below(a):
+        t = np.clip(a - (zc - r), 0.0, 2.0 * r)
+        return np.pi * t**2 * (3.0 * r - t) / 3.0
+
+    return float(1.0 - np.sum(below(z2) - below(z1)) / (sim.area * (z2 - z1)))
+
+
+def settled() -> None:
+    """The settled bed without gas flow (the 20 degC sand's scene): voidage from the bed
+    height and of its middle half, monodisperse and with the size spread."""
+    import math
+
+    from fbunit.dem.result import bed_state
+    from fbunit.dem.umf import column_scene
+
+    print(f"{'settled, no gas':24s} {'eps from height':>15s} {'eps middle half':>15s}")
+    for sg in (1.0, 1.3):
+        for mu in (0.0, 0.3):
+            sc, _ = column_scene(237e-6, 2650.0, 1.2, 1.8e-5, mu=mu, sigma_g=sg)
+            sim = sc.build()
+            sim.set_u0(0.0)
+            sim.run(40.0 * math.sqrt(237e-6 / 9.81))
+            e, h = bed_state(sim)
+            print(f"sigma_g {sg:.1f}, mu {mu:.1f}       {e:15.3f} {_middle_voidage(sim, h):15.3f}")
+
+
 def _eps_for(r) -> float:
     """The voidage at which Ergun's equation (phi_s = 1) gives the measured U_mf [-]."""
     def f(e):
@@ -60,7 +94,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", default=None)
     ap.add_argument("--quick", action="store_true", help="the default protocol only")
+    ap.add_argument("--settled", action="store_true",
+                    help="only the voidage of beds settled without gas (a minute)")
     a = ap.parse_args()
+    if a.settled:
+        settled()
+        return
     warnings.simplefilter("ignore", OutOfRangeWarning)
     data = load_umf_data()
     eps_rep = eps_mf_reported(data)
