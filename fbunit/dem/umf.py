@@ -29,7 +29,11 @@ settles the bed under gravity with the particles' friction (0.41 at mu = 0.3, 0.
 mu = 1, like a bed poured into a lab column) and reads U_mf on
 the increasing branch.  ``benchmarks/bench_dem_packing.py`` runs both on the measured
 B rows: neither meets them all within 15 %, because Ergun's equation at one voidage
-does not (the rows' own voidage, where reported, gives U_mf 30-61 % high).
+does not (the rows' own voidage, where reported, gives U_mf 30-61 % high).  The voidage
+from the height of the 11-layer column is 0.01-0.02 above that of its middle half (the
+looser layers at the distributor and the surface).  A sweep whose pressure drop never
+reaches the bed weight is flagged, and :func:`u_mf` then gives no number: a bed with a size
+spread (``sigma_g`` 1.3) segregates and stays below 0.92 of its weight at these velocities.
 
 What a DEM can represent.  A cohesionless soft-sphere DEM has no interparticle forces,
 so it cannot show the homogeneous expansion of Geldart A powders, whose U_mf it
