@@ -123,7 +123,8 @@ def main() -> None:
             dt = time.perf_counter() - t0
             erg = float(u_mf_ergun(r.d_p, r.rho_p, r.rho_g, r.mu_g, s.eps_mf))
             err = s.u_mf / r.u_mf - 1.0
-            errs[name].append(err)
+            # a sweep that never fluidised has no U_mf (its number is an extrapolation)
+            errs[name].append(err if s.fluidised else None)
             print(f"{i:3d} {r.material:12s} {name:20s} {s.eps_mf:7.3f} {s.u_mf:7.4f} "
                   f"{r.u_mf:7.4f} {err:+7.1%} {erg:13.4f} {s.u_mf / erg:9.3f} "
                   f"{s.max_overlap:7.1%} {dt:6.1f}")
@@ -141,11 +142,21 @@ def main() -> None:
                   f"({erg / r.u_mf - 1:+.1%} of the measured U_mf)")
             out[f"{i}:reported"] = {"eps_mf_reported": e, "ergun_at_reported": erg}
     print(f"\n{'protocol':20s} {'mean|err|':>9s} {'max|err|':>9s} {'within 15 %':>11s}")
-    for name, e in errs.items():
-        e = np.abs(np.asarray(e))
-        print(f"{name:20s} {e.mean():9.1%} {e.max():9.1%} {int((e <= 0.15).sum()):5d} of {e.size}")
-        out[f"summary:{name}"] = {"mean_abs": e.mean(), "max_abs": e.max(),
-                                  "within_15": int((e <= 0.15).sum()), "n": int(e.size)}
+    for name, got in errs.items():
+        e = np.abs(np.array([x for x in got if x is not None]))
+        n_none = len(got) - e.size
+        within = int((e <= 0.15).sum())
+        if e.size:
+            line = f"{name:20s} {e.mean():9.1%} {e.max():9.1%} {within:5d} of {len(got)}"
+        else:
+            line = f"{name:20s} {'-':>9s} {'-':>9s} {0:5d} of {len(got)}"
+        if n_none:
+            line += f" ({n_none} never fluidised: no U_mf)"
+        print(line)
+        out[f"summary:{name}"] = {"mean_abs": float(e.mean()) if e.size else None,
+                                  "max_abs": float(e.max()) if e.size else None,
+                                  "within_15": within, "n": len(got),
+                                  "never_fluidised": n_none}  # fmt: skip
     if a.json:
         with open(a.json, "w") as f:
             json.dump(out, f, indent=2, default=float)

@@ -154,3 +154,29 @@ def test_a_sweep_that_never_fluidises_says_so_and_gives_no_calibration():
     assert not r.fluidised and "extrapolated" in r.note
     with pytest.raises(InputError, match="never fluidised"):
         calibration_from_sweep(r)
+
+
+def test_ladder_dem_rung_leaves_out_a_sweep_that_never_fluidised(monkeypatch):
+    # a never-fluidised sweep has no U_mf: the rung names the row and why, and keeps
+    # neither its number nor (through the sweeps it returns) a calibration from it
+    import numpy as np
+
+    import fbunit.dem
+    from fbunit.dem.result import SweepResult
+    from fbunit.ladder.dem import dem_rung
+
+    def fake(d_p, rho_p, rho_g, mu_g, *, coupling, full):
+        z = np.zeros(2)
+        return SweepResult(u_up=z, dp_up=z, eps_up=z, h_up=z, u_down=z, dp_down=z,
+                           eps_down=z, h_down=z, weight=1.0, u_mf=0.05, eps_mf=0.4,
+                           inputs={}, fluidised=d_p > 250e-6,
+                           note="the bed never fluidised on the down branch")  # fmt: skip
+
+    monkeypatch.setattr(fbunit.dem, "u_mf", fake)
+    data = ladder.load_umf_data()
+    inputs = [dict(d_p=r.d_p, rho_p=r.rho_p, rho_g=r.rho_g, mu_g=r.mu_g,
+                   eps_mf=None) for r in data.itertuples()]  # fmt: skip
+    row, sweeps = dem_rung("plug", data, inputs, data["u_mf"].to_numpy())
+    assert sorted(sweeps) == [10, 11]  # Diakon 263 and 318 um; the 220 um and sand are out
+    assert row["n"] == 2
+    assert "5 row(s) failed" in row["note"] and "does not apply" in row["note"]

@@ -265,7 +265,7 @@ def u_mf(
         Insertion seed [-]
     mu : float
         Particle-particle friction coefficient [-] (0.3 by default; higher friction packs
-        the bed looser)
+        a poured bed looser and hardly changes a defluidised one)
     sigma_g : float
         Geometric standard deviation of a log-normal size spread, 1 to 2 [-] (1:
         monodisperse); ``d_p`` is then the sample's Sauter mean
@@ -280,7 +280,8 @@ def u_mf(
     Returns
     -------
     float or SweepResult
-        DEM U_mf [m/s] (the decreasing branch meets the bed-weight plateau)
+        DEM U_mf [m/s] (where the packed part of the branch read, decreasing for
+        ``defluidised`` and increasing for ``poured``, meets the bed-weight plateau)
 
     Raises
     ------

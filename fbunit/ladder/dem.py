@@ -114,10 +114,17 @@ def dem_rung(coupling: str, data: Any, inputs: list[dict[str, Any]],
     for i in rows.use:
         kw = inputs[pos[i]]
         try:
-            sweeps[i] = dem_u_mf(kw["d_p"], kw["rho_p"], kw["rho_g"], kw["mu_g"],
-                                 coupling=coupling, full=True)  # fmt: skip
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", OutOfRangeWarning)  # said in the note
+                r = dem_u_mf(kw["d_p"], kw["rho_p"], kw["rho_g"], kw["mu_g"],
+                             coupling=coupling, full=True)  # fmt: skip
         except FbunitError as exc:
             failed.append(f"{_label(data.loc[i])} (row {i}): {exc}")
+            continue
+        if r.fluidised:
+            sweeps[i] = r
+        else:  # its U_mf would be an extrapolation: no number, and no calibration
+            failed.append(f"{_label(data.loc[i])} (row {i}): does not apply, {r.note}")
     n_run = max(len(rows.use), 1)
     row: dict[str, Any] = {"level": level, "method": f"dem_{coupling}",
                            "time_per_eval_s": (time.perf_counter() - t0) / n_run,
@@ -135,8 +142,7 @@ def dem_rung(coupling: str, data: Any, inputs: list[dict[str, Any]],
         within = int(np.sum(np.abs(p / m - 1.0) <= 0.15))
         eps = np.array([float(sweeps[i].eps_mf) for i in idx])
         rep = _reported_eps(data)
-        eps_meas = [inputs[pos[i]]["eps_mf"] if inputs[pos[i]]["eps_mf"] is not None
-                    else rep.get(i) for i in idx]  # fmt: skip
+        eps_meas = [rep.get(i) for i in idx]
         have = [k for k, e in enumerate(eps_meas) if e is not None]
         eps_note = (f"eps_mf,DEM {eps.min():.3f}-{eps.max():.3f} (mean {eps.mean():.3f})")
         if have:
@@ -151,11 +157,10 @@ def dem_rung(coupling: str, data: Any, inputs: list[dict[str, Any]],
 
 
 def _reported_eps(data: Any) -> dict[Any, float]:
-    """Row label -> the voidage at U_mf its source gives (:func:`eps_mf_reported`)."""
+    """Row label -> the voidage at U_mf its source gives (:func:`eps_mf_reported`: the
+    measured eps_mf, else eps_mb where the powder bubbles at U_mf)."""
     from .data import eps_mf_reported
 
-    if not {"eps_mf", "u_mf", "u_mb", "eps_mb"} <= set(data.columns):
-        return {}
     e = eps_mf_reported(data)
     return {i: float(x) for i, x in e.items() if not math.isnan(x)}
 
