@@ -53,6 +53,9 @@ def main() -> None:
             t0 = time.perf_counter()
             s = u_mf(r.d_p, r.rho_p, r.rho_g, r.mu_g, coupling=c, full=True)
             dt = time.perf_counter() - t0
+            if not s.fluidised:  # no U_mf: the number would be an extrapolation
+                print(f"{i:3d} {r.material:14s} does not apply: {s.note}")
+                continue
             w = float(u_mf_corr(r.d_p, r.rho_p, r.rho_g, r.mu_g))
             e, e0 = s.u_mf / r.u_mf - 1.0, w / r.u_mf - 1.0
             errs.append(abs(e))
