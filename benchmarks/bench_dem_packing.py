@@ -2,6 +2,7 @@
 
     nice -n 10 python benchmarks/bench_dem_packing.py --json packing.json   # ~25 min, 2 cores
     python benchmarks/bench_dem_packing.py --settled     # beds settled without gas, ~1 min
+    python benchmarks/bench_dem_packing.py --segregation # the size spread's sweep, ~3 min
 
 The DEM's U_mf follows Ergun's equation at the voidage its bed reaches (its drag is
 Ergun's at the local voidage), so the protocol that sets eps_mf sets U_mf.  This runs
@@ -83,6 +84,35 @@ def settled() -> None:
             print(f"sigma_g {sg:.1f}, mu {mu:.1f}       {e:15.3f} {_middle_voidage(sim, h):15.3f}")
 
 
+def segregation() -> None:
+    """The size spread's sweep on the 20 degC sand (``u_mf``'s scene and velocities):
+    the Sauter mean of the bottom, middle and top thirds of the bed after each of a few
+    velocities, from the sweep's snapshots."""
+    import glob
+    import math
+    import tempfile
+
+    from fbunit.dem.umf import PACKINGS, U_POINTS, column_scene
+
+    sc, guess = column_scene(237e-6, 2650.0, 1.2, 1.8e-5, sigma_g=1.3)
+    tau = math.sqrt(237e-6 / 9.81)
+    with tempfile.TemporaryDirectory() as tmp:
+        r = sc.run(u_values=guess * np.asarray(U_POINTS), t_settle=20.0 * tau,
+                   t_relax=5.0 * tau, t_avg=10.0 * tau, snapshot_dir=tmp,
+                   **PACKINGS["defluidised"])  # fmt: skip
+        print(f"largest dP / bed weight {max(r.dp_up.max(), r.dp_down.max()) / r.weight:.2f}")
+        print(f"{'snapshot':12s} {'U [m/s]':>8s}  d_32 of the bottom, middle, top third [um]")
+        snaps = sorted(glob.glob(f"{tmp}/snap_*.npz"))
+        for f in (snaps[0], snaps[len(snaps) // 2 - 1], snaps[-1]):
+            z = np.load(f)
+            d = z["d_p"]
+            order = np.argsort(z["pos"][2])
+            thirds = np.array_split(order, 3)
+            d32 = [float((d[t] ** 3).sum() / (d[t] ** 2).sum()) * 1e6 for t in thirds]
+            print(f"{f.rsplit('/', 1)[-1]:12s} {float(z['u0']):8.4f}  "
+                  + ", ".join(f"{x:.0f}" for x in d32))
+
+
 def _eps_for(r) -> float:
     """The voidage at which Ergun's equation (phi_s = 1) gives the measured U_mf [-]."""
     def f(e):
@@ -96,9 +126,14 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="the default protocol only")
     ap.add_argument("--settled", action="store_true",
                     help="only the voidage of beds settled without gas (a minute)")
+    ap.add_argument("--segregation", action="store_true",
+                    help="only the size spread's segregation in its sweep (3 minutes)")
     a = ap.parse_args()
     if a.settled:
         settled()
+        return
+    if a.segregation:
+        segregation()
         return
     warnings.simplefilter("ignore", OutOfRangeWarning)
     data = load_umf_data()
