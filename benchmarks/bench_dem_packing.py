@@ -52,17 +52,14 @@ PROTOCOLS = (
 
 
 def _middle_voidage(sim, h: float) -> float:
-    """Voidage of the middle half of a settled bed of height ``h`` [-] (exact sphere-slab
-    volumes), away from the looser layers at the distributor and the surface."""
-    z1, z2 = 0.25 * h, 0.75 * h
-    r = sim.rad
-    zc = sim.pos[2] - sim.lo[2]
+    """Voidage of the middle half of a settled bed of height ``h`` [-] (the gas model's
+    exact sphere-slab volumes, one slice), away from the looser layers at the distributor
+    and the surface."""
+    from fbunit.dem.gas import slice_voidage
 
-    def below(a):
-        t = np.clip(a - (zc - r), 0.0, 2.0 * r)
-        return np.pi * t**2 * (3.0 * r - t) / 3.0
-
-    return float(1.0 - np.sum(below(z2) - below(z1)) / (sim.area * (z2 - z1)))
+    z0 = float(sim.lo[2]) + 0.25 * h
+    eps = slice_voidage(sim.pos, sim.rad, z0, 0.5 * h, 1, sim.area, 0.0, 1.0, sim.nchunk)
+    return float(eps[0])
 
 
 def settled() -> None:
